@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.25)
+project(coverwalk VERSION 0.1.0 LANGUAGES CXX)
+
+# Release unless the user asks for something else: the planner is numerical code
+# and the test suite runs whole pipelines.
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(COVERWALK_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(COVERWALK_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(COVERWALK_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+
+# Where the shared meshes live (../shared next to the checkout, as on CI).
+set(COVERWALK_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
+    "Folder holding meshes/ with the public test meshes")
+
+add_library(coverwalk_warnings INTERFACE)
+target_compile_options(coverwalk_warnings INTERFACE -Wall -Wextra)
+if(COVERWALK_WERROR)
+  target_compile_options(coverwalk_warnings INTERFACE -Werror)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(embree 3 REQUIRED)
+find_package(fcl REQUIRED)
+find_package(assimp REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(solvers)
+add_subdirectory(experiments)
+
+if(COVERWALK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,21 @@
+# coverwalk::core — geometry, meshes, structure, scene, vehicle and sonar model.
+add_library(coverwalk_core
+  collision_checker.cc
+  mesh_cleaning.cc
+  mesh_loader.cc
+  mesh_topology.cc
+  motion_validator.cc
+  node_index.cc
+  procedural_structures.cc
+  ray_caster.cc
+  scene.cc
+  sonar_model.cc
+  structure.cc
+  triangle_mesh.cc
+  vehicle_model.cc
+)
+add_library(coverwalk::core ALIAS coverwalk_core)
+target_include_directories(coverwalk_core PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(coverwalk_core
+  PUBLIC Eigen3::Eigen
+  PRIVATE embree fcl assimp::assimp Threads::Threads coverwalk_warnings)

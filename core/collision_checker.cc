@@ -1,0 +1,1 @@
+#include "core/collision_checker.h"

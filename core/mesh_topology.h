@@ -1,0 +1,28 @@
+// Edge and part statistics of a triangle mesh: is it closed, where is it open.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "core/triangle_mesh.h"
+
+namespace coverwalk {
+
+struct MeshTopologyReport {
+  int64_t edges = 0;              // distinct undirected edges
+  int64_t boundary_edges = 0;     // edges used by exactly one triangle
+  int64_t manifold_edges = 0;     // edges used by exactly two triangles
+  int64_t non_manifold_edges = 0; // edges used by three or more triangles
+  int32_t parts = 0;              // connected components (sharing a vertex)
+  Aabb bounds;
+
+  // Closed: every edge is shared by exactly two triangles.
+  bool closed() const {
+    return edges > 0 && boundary_edges == 0 && non_manifold_edges == 0;
+  }
+  std::string OneLine() const;
+};
+
+MeshTopologyReport ComputeTopology(const TriangleMesh& mesh);
+
+}  // namespace coverwalk

@@ -1,0 +1,1 @@
+#include "core/motion_validator.h"

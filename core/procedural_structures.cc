@@ -1,0 +1,1 @@
+#include "core/procedural_structures.h"

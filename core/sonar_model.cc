@@ -1,0 +1,1 @@
+#include "core/sonar_model.h"

@@ -1,0 +1,1 @@
+#include "core/vehicle_model.h"

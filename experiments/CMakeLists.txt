@@ -1,0 +1,19 @@
+# coverwalk::experiments — configs, the command line, runners and reports.
+add_library(coverwalk_experiments
+  config_reader.cc
+  experiment_config.cc
+  scene_builder.cc
+  mesh_info_command.cc
+)
+add_library(coverwalk::experiments ALIAS coverwalk_experiments)
+target_include_directories(coverwalk_experiments PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(coverwalk_experiments
+  PUBLIC coverwalk::core coverwalk::solvers yaml-cpp
+  PRIVATE coverwalk_warnings)
+
+add_executable(coverwalk coverwalk_main.cc)
+target_link_libraries(coverwalk PRIVATE coverwalk::experiments coverwalk_warnings)
+
+if(COVERWALK_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

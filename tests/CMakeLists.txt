@@ -1,0 +1,41 @@
+include(GoogleTest)
+
+# One executable per suite: suites build and fail independently.
+function(coverwalk_add_test name)
+  # TEMPORARY while the suites are being written: skip missing files.
+  foreach(src ${ARGN})
+    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
+      message(WARNING "test source ${src} missing: ${name} skipped")
+      return()
+    endif()
+  endforeach()
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE coverwalk::experiments GTest::gtest_main coverwalk_warnings)
+  target_compile_definitions(${name} PRIVATE
+    COVERWALK_SHARED_DIR="${COVERWALK_SHARED_DIR}"
+    COVERWALK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    COVERWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+# core
+coverwalk_add_test(geometry_test core/geometry_test.cc)
+coverwalk_add_test(mesh_cleaning_test core/mesh_cleaning_test.cc)
+coverwalk_add_test(mesh_loader_test core/mesh_loader_test.cc)
+coverwalk_add_test(structure_test core/structure_test.cc)
+coverwalk_add_test(procedural_structures_test core/procedural_structures_test.cc)
+coverwalk_add_test(ray_caster_test core/ray_caster_test.cc)
+coverwalk_add_test(collision_checker_test core/collision_checker_test.cc)
+coverwalk_add_test(scene_test core/scene_test.cc)
+coverwalk_add_test(node_index_test core/node_index_test.cc)
+coverwalk_add_test(sonar_model_test core/sonar_model_test.cc)
+coverwalk_add_test(observe_arc_reference_test core/observe_arc_reference_test.cc)
+
+# experiments
+coverwalk_add_test(config_reader_test experiments/config_reader_test.cc)
+coverwalk_add_test(experiment_config_test experiments/experiment_config_test.cc)
+coverwalk_add_test(cli_test experiments/cli_test.cc)
+if(TARGET cli_test)
+  target_compile_definitions(cli_test PRIVATE COVERWALK_BINARY="$<TARGET_FILE:coverwalk>")
+  add_dependencies(cli_test coverwalk)
+endif()
