@@ -1,1 +1,115 @@
 #include "core/mesh_topology.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <numeric>
+#include <vector>
+
+#include "core/check.h"
+
+namespace coverwalk {
+namespace {
+
+// Undirected edge {a, b} packed as (min << 32) | max; a sort of the packed
+// keys groups equal edges, which is faster than a hash map and needs no
+// hashing policy to be deterministic.
+uint64_t EdgeKey(int32_t a, int32_t b) {
+  const uint32_t lo = static_cast<uint32_t>(std::min(a, b));
+  const uint32_t hi = static_cast<uint32_t>(std::max(a, b));
+  return (static_cast<uint64_t>(lo) << 32) | hi;
+}
+
+int32_t FindRoot(std::vector<int32_t>& parent, int32_t v) {
+  while (parent[v] != v) {
+    parent[v] = parent[parent[v]];  // path halving
+    v = parent[v];
+  }
+  return v;
+}
+
+}  // namespace
+
+MeshTopologyReport ComputeTopology(const TriangleMesh& mesh) {
+  MeshTopologyReport report;
+  const int32_t num_vertices = mesh.num_vertices();
+
+  std::vector<uint64_t> keys;
+  keys.reserve(3 * mesh.triangles.size());
+  for (const Triangle& tri : mesh.triangles) {
+    for (int32_t v : tri) {
+      CW_CHECK(v >= 0 && v < num_vertices,
+               "ComputeTopology: triangle index out of range");
+    }
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) continue;
+    keys.push_back(EdgeKey(tri[0], tri[1]));
+    keys.push_back(EdgeKey(tri[1], tri[2]));
+    keys.push_back(EdgeKey(tri[2], tri[0]));
+  }
+  std::sort(keys.begin(), keys.end());
+  for (size_t i = 0; i < keys.size();) {
+    size_t j = i + 1;
+    while (j < keys.size() && keys[j] == keys[i]) ++j;
+    const size_t uses = j - i;
+    ++report.edges;
+    if (uses == 1) {
+      ++report.boundary_edges;
+    } else if (uses == 2) {
+      ++report.manifold_edges;
+    } else {
+      ++report.non_manifold_edges;
+    }
+    i = j;
+  }
+
+  // Parts: union-find over the vertices, joined by every triangle; vertices
+  // used by no triangle form no part.
+  std::vector<int32_t> parent(num_vertices);
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<uint8_t> used(num_vertices, 0);
+  for (const Triangle& tri : mesh.triangles) {
+    int32_t root = FindRoot(parent, tri[0]);
+    used[tri[0]] = 1;
+    for (int corner = 1; corner < 3; ++corner) {
+      used[tri[corner]] = 1;
+      const int32_t other = FindRoot(parent, tri[corner]);
+      if (other == root) continue;
+      // The smaller index becomes the root: the forest, and so the result,
+      // depends only on the input order.
+      parent[std::max(root, other)] = std::min(root, other);
+      root = std::min(root, other);
+    }
+  }
+  for (int32_t v = 0; v < num_vertices; ++v) {
+    if (used[v] && FindRoot(parent, v) == v) ++report.parts;
+  }
+
+  report.bounds = mesh.Bounds();
+  return report;
+}
+
+std::string MeshTopologyReport::OneLine() const {
+  char buffer[512];
+  int length = std::snprintf(
+      buffer, sizeof(buffer),
+      "%s: %lld edges (%lld boundary, %lld manifold, %lld non-manifold), "
+      "%d part%s",
+      closed() ? "closed" : "open", static_cast<long long>(edges),
+      static_cast<long long>(boundary_edges),
+      static_cast<long long>(manifold_edges),
+      static_cast<long long>(non_manifold_edges), parts, parts == 1 ? "" : "s");
+  if (length < 0 || length >= static_cast<int>(sizeof(buffer))) return buffer;
+  if (bounds.IsEmpty()) {
+    std::snprintf(buffer + length, sizeof(buffer) - length, ", no bounds");
+  } else {
+    const Vec3 size = bounds.Size();
+    std::snprintf(buffer + length, sizeof(buffer) - length,
+                  ", bounds [%.6g, %.6g, %.6g] .. [%.6g, %.6g, %.6g] "
+                  "(size %.6g x %.6g x %.6g)",
+                  bounds.min.x(), bounds.min.y(), bounds.min.z(),
+                  bounds.max.x(), bounds.max.y(), bounds.max.z(), size.x(),
+                  size.y(), size.z());
+  }
+  return buffer;
+}
+
+}  // namespace coverwalk

@@ -8,12 +8,17 @@
 
 namespace coverwalk {
 
+// Edges are the undirected vertex pairs of the triangles. A triangle with a
+// repeated vertex index (e.g. a sliver collapsed by welding) bounds no
+// surface: it adds no edges, though it still joins its vertices into one
+// part. Duplicate triangles count once per copy, so a duplicated triangle's
+// edges are non-manifold.
 struct MeshTopologyReport {
-  int64_t edges = 0;              // distinct undirected edges
-  int64_t boundary_edges = 0;     // edges used by exactly one triangle
-  int64_t manifold_edges = 0;     // edges used by exactly two triangles
-  int64_t non_manifold_edges = 0; // edges used by three or more triangles
-  int32_t parts = 0;              // connected components (sharing a vertex)
+  int64_t edges = 0;               // distinct undirected edges
+  int64_t boundary_edges = 0;      // edges used by exactly one triangle
+  int64_t manifold_edges = 0;      // edges used by exactly two triangles
+  int64_t non_manifold_edges = 0;  // edges used by three or more triangles
+  int32_t parts = 0;               // connected components (sharing a vertex)
   Aabb bounds;
 
   // Closed: every edge is shared by exactly two triangles.
