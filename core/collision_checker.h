@@ -9,6 +9,20 @@
 namespace coverwalk {
 
 // Thread-safe after construction.
+//
+// The triangles form a surface, not a solid: a closed mesh is a shell, and a
+// sphere or capsule wholly inside it touches nothing and does not collide.
+// An interior configuration can thus be free, but a roadmap grown from a
+// start outside never reaches it: every arc into the interior crosses the
+// shell and collides.
+//
+// FCL BVHModel<OBBRSS> over all triangles, narrow phase GST_LIBCCD.
+// Accuracy against analytic answers (collision_checker_test): sphere tests
+// and distances exact up to rounding (asserted to 1e-9 relative); the
+// capsule test to 1e-7 m (it may miss a penetration below 1e-8 m). A radius
+// that is negative or not finite is a programming error (aborts); a non-finite
+// position counts as colliding, with clearance 0. An empty mesh touches
+// nothing.
 class CollisionChecker {
  public:
   explicit CollisionChecker(const TriangleMesh& mesh);
@@ -21,8 +35,9 @@ class CollisionChecker {
   // True when the capsule of `radius` around segment [a, b] touches a
   // triangle. a == b is the sphere case.
   bool CapsuleCollides(const Vec3& a, const Vec3& b, double radius) const;
-  // Distance from p to the nearest triangle [m]; 0 when p lies on one.
-  // Returns `max_distance` when nothing is nearer (cheap early exit).
+  // Distance from p to the nearest triangle [m]; 0 when p lies on one
+  // (nearer than 1e-9 m). Returns `max_distance` (>= 0, may be infinite)
+  // when nothing is nearer (cheap early exit).
   double Clearance(const Vec3& p, double max_distance) const;
 
  private:

@@ -9,11 +9,13 @@ namespace coverwalk {
 
 class MotionValidator {
  public:
-  // Keeps references: `collisions` must outlive the validator.
+  // Keeps a reference: `collisions` must outlive the validator; `cspace` and
+  // `vehicle` are copied. Throws InputError when either fails IsValid.
   MotionValidator(const CollisionChecker& collisions, const CspaceBox& cspace,
                   const VehicleOptions& vehicle);
 
-  // In the box and the vehicle sphere touches nothing.
+  // In the box (position and pitch, closed bounds) and the vehicle sphere
+  // touches nothing.
   bool IsFree(const Configuration& q) const;
   // Both endpoints in the box and the swept capsule touches nothing. The box
   // is convex, so the whole segment is then inside it.
