@@ -1,8 +1,13 @@
-// A static KD-tree (nanoflann) over the structure node positions.
+// A static bounding-sphere tree over the structure node positions.
+//
+// Built by median splits along the longest box axis down to leaves of at
+// most `leaf_size` points; every tree node keeps the smallest sphere around
+// its box centre that holds its points. Queries walk the tree with a
+// caller-supplied conservative test on those spheres, so one index serves
+// balls, capsules and the sonar's swept fan alike.
 #pragma once
 
 #include <cstdint>
-#include <memory>
 #include <vector>
 
 #include "core/geometry.h"
@@ -12,10 +17,14 @@ namespace coverwalk {
 // Thread-safe after construction.
 class NodeIndex {
  public:
-  explicit NodeIndex(std::vector<Vec3> points);
-  ~NodeIndex();
-  NodeIndex(const NodeIndex&) = delete;
-  NodeIndex& operator=(const NodeIndex&) = delete;
+  explicit NodeIndex(std::vector<Vec3> points, int leaf_size = 16);
+
+  // Calls on_point(id, position) for every point of every leaf whose bounding sphere
+  // passes may_intersect(center, radius). may_intersect must be
+  // conservative (never false for a sphere holding a wanted point); the
+  // caller tests the points themselves. Order: tree order, not by id.
+  template <class MayIntersect, class OnPoint>
+  void Visit(MayIntersect&& may_intersect, OnPoint&& on_point) const;
 
   // Ids of the points within `radius` of `center` (closed ball), ascending.
   void RadiusSearch(const Vec3& center, double radius,
@@ -28,9 +37,39 @@ class NodeIndex {
   const std::vector<Vec3>& points() const { return points_; }
 
  private:
-  struct Impl;
+  struct TreeNode {
+    Vec3 center;
+    double radius;
+    int32_t begin, end;  // range of order_ (leaves) or of the whole subtree
+    int32_t left;        // child indices; left < 0 marks a leaf
+    int32_t right;
+  };
+  int32_t Build(int32_t begin, int32_t end, int leaf_size);
+
   std::vector<Vec3> points_;
-  std::unique_ptr<Impl> impl_;
+  std::vector<int32_t> order_;  // point ids, leaf by leaf
+  std::vector<Vec3> ordered_;   // points_[order_[i]]: leaves read contiguously
+  std::vector<TreeNode> tree_;  // tree_[0] is the root when not empty
 };
+
+template <class MayIntersect, class OnPoint>
+void NodeIndex::Visit(MayIntersect&& may_intersect, OnPoint&& on_point) const {
+  if (tree_.empty()) return;
+  int32_t stack[128];
+  int depth = 0;
+  stack[depth++] = 0;
+  while (depth > 0) {
+    const TreeNode& node = tree_[stack[--depth]];
+    if (!may_intersect(node.center, node.radius)) continue;
+    if (node.left < 0) {
+      for (int32_t i = node.begin; i < node.end; ++i) {
+        on_point(order_[i], ordered_[i]);
+      }
+    } else {
+      stack[depth++] = node.right;
+      stack[depth++] = node.left;
+    }
+  }
+}
 
 }  // namespace coverwalk

@@ -1,1 +1,276 @@
 #include "core/sonar_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/check.h"
+#include "core/errors.h"
+
+namespace coverwalk {
+namespace {
+
+// Relative size below which n.(p_v - p_u) counts as zero: the move is
+// parallel to the fan plane.
+constexpr double kParallelTolerance = 1e-12;
+
+bool Finite(double x) { return std::isfinite(x); }
+
+}  // namespace
+
+bool SonarOptions::IsValid(std::string* error) const {
+  std::ostringstream out;
+  if (!Finite(field_of_view_deg) || field_of_view_deg <= 0.0 ||
+      field_of_view_deg >= 180.0) {
+    out << "field_of_view_deg must be in (0, 180), got " << field_of_view_deg;
+  } else if (!Finite(min_range) || min_range < 0.0) {
+    out << "min_range must be >= 0 m, got " << min_range;
+  } else if (!Finite(max_range) || max_range <= min_range) {
+    out << "max_range must be > min_range (" << min_range << " m), got "
+        << max_range;
+  } else if (!Finite(beam_thickness) || beam_thickness < 0.0) {
+    out << "beam_thickness must be >= 0 m, got " << beam_thickness;
+  } else if (thickness_samples < 1) {
+    out << "thickness_samples must be >= 1, got " << thickness_samples;
+  } else if (!Finite(max_incidence_deg) || max_incidence_deg <= 0.0 ||
+             max_incidence_deg > 90.0) {
+    out << "max_incidence_deg must be in (0, 90], got " << max_incidence_deg;
+  }
+  if (error != nullptr) *error = out.str();
+  return out.str().empty();
+}
+
+SonarFrame SonarFrame::FromYawPitch(double yaw, double pitch) {
+  const double cy = std::cos(yaw), sy = std::sin(yaw);
+  const double cp = std::cos(pitch), sp = std::sin(pitch);
+  SonarFrame frame;
+  frame.forward = Vec3(cp * cy, cp * sy, sp);
+  frame.lateral = Vec3(-sy, cy, 0.0);
+  frame.normal = frame.forward.cross(frame.lateral);
+  return frame;
+}
+
+ObserveStats& ObserveStats::operator+=(const ObserveStats& other) {
+  arcs += other.arcs;
+  candidates += other.candidates;
+  in_fan += other.in_fan;
+  rays += other.rays;
+  observed += other.observed;
+  return *this;
+}
+
+SonarModel::SonarModel(const SonarOptions& options, const Structure& structure,
+                       const NodeIndex& index, const RayCaster& rays)
+    : options_(options), structure_(structure), index_(index), rays_(rays) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw InputError("sonar: " + error);
+  CW_CHECK(index_.size() == structure_.size(),
+           "NodeIndex must be built over the structure's nodes");
+  const double half_fov = 0.5 * DegToRad(options_.field_of_view_deg);
+  cos_half_fov_ = std::cos(half_fov);
+  sin_half_fov_ = std::sin(half_fov);
+  tan_half_fov_ = std::tan(half_fov);
+  cos_max_incidence_ = std::cos(DegToRad(options_.max_incidence_deg));
+}
+
+// Range, field of view and incidence of the node at `s` from sensor
+// position p; the slab condition is the caller's. The node record is read
+// only for the incidence limit (its normal).
+bool SonarModel::InFanAt(const SonarFrame& frame, const Vec3& p,
+                         const Vec3& s, int32_t node) const {
+  const Vec3 d = s - p;
+  const double range_sq = d.squaredNorm();
+  if (range_sq <= 0.0 || range_sq < options_.min_range * options_.min_range ||
+      range_sq > options_.max_range * options_.max_range) {
+    return false;
+  }
+  // |atan2(l.d, f.d)| <= fov / 2 with fov < 180 deg is f.d > 0 and
+  // |l.d| <= tan(fov / 2) f.d.
+  const double along = frame.forward.dot(d);
+  const double across = frame.lateral.dot(d);
+  if (!(along > 0.0) || std::abs(across) > tan_half_fov_ * along) return false;
+  if (options_.limit_incidence &&
+      -d.dot(structure_.nodes[node].normal) <
+          cos_max_incidence_ * std::sqrt(range_sq)) {
+    return false;
+  }
+  return true;
+}
+
+bool SonarModel::InFan(const SonarPose& pose, int32_t node) const {
+  CW_CHECK(node >= 0 && node < structure_.size(), "node id out of range");
+  const SonarFrame frame = SonarFrame::FromYawPitch(pose.yaw, pose.pitch);
+  const Vec3 d = structure_.nodes[node].position - pose.position;
+  // A zero-thickness fan is a plane: allow round-off only.
+  const double slab = std::max(0.5 * options_.beam_thickness,
+                               1e-9 * std::max(1.0, d.norm()));
+  if (std::abs(frame.normal.dot(d)) > slab) return false;
+  return InFanAt(frame, pose.position, structure_.nodes[node].position, node);
+}
+
+bool SonarModel::Sees(const SonarPose& pose, int32_t node) const {
+  return InFan(pose, node) &&
+         !rays_.Occluded(pose.position, structure_.nodes[node].position);
+}
+
+std::vector<int32_t> SonarModel::ObserveArc(const Configuration& from,
+                                            const Configuration& to,
+                                            ObserveStats* stats) const {
+  return ObserveArc(from, to, ArcYaw(from.position, to.position, 0.0), stats);
+}
+
+void SonarModel::SweptFanPoses(const Configuration& from,
+                               const Configuration& to, double yaw,
+                               std::vector<int32_t>* nodes,
+                               std::vector<Vec3>* positions,
+                               ObserveStats* stats) const {
+  nodes->clear();
+  positions->clear();
+  const SonarFrame frame = SonarFrame::FromYawPitch(yaw, to.pitch);
+  const Vec3& pu = from.position;
+  const Vec3 dp = to.position - pu;
+  const double denom = frame.normal.dot(dp);
+  const double half_thickness = 0.5 * options_.beam_thickness;
+  const bool parallel = std::abs(denom) <= kParallelTolerance * dp.norm();
+  if (parallel && half_thickness == 0.0) return;
+
+  // The swept fan is V = {p_u + t dp + a f + b l : t in [0, 1], (a, b) in
+  // W}, W the fan's annular wedge, thickened by h/2 along n. In the fan
+  // frame (f, l, n) at p_u a point has coordinates (alpha, beta, gamma); the
+  // plane at time t is gamma = t dn, and there the point sits at
+  // e(t) = (alpha - t df, beta - t dl) from the apex. A tree sphere
+  // (c, rho) can meet V only if: its gamma range meets [0, dn] (+- h/2), and
+  // over the times T that gamma range allows, the path of e(t) (a 2-D
+  // segment) comes within rho of the disc of radius max_range and of both
+  // half-planes bounding the wedge. These are necessary conditions only: the
+  // nodes themselves are tested exactly below.
+  const double dn = denom;
+  const double df = frame.forward.dot(dp);
+  const double dl = frame.lateral.dot(dp);
+  const double r_max = options_.max_range;
+  const double sin_h = sin_half_fov_;
+  const double cos_h = cos_half_fov_;
+  const double gamma_lo = std::min(0.0, dn) - half_thickness;
+  const double gamma_hi = std::max(0.0, dn) + half_thickness;
+  auto may_intersect = [&](const Vec3& c, double rho) {
+    const Vec3 d = c - pu;
+    const double gamma = frame.normal.dot(d);
+    if (gamma + rho < gamma_lo || gamma - rho > gamma_hi) return false;
+    double t0 = 0.0, t1 = 1.0;
+    if (!parallel) {
+      const double a = (gamma - rho - half_thickness) / dn;
+      const double b = (gamma + rho + half_thickness) / dn;
+      t0 = std::max(0.0, std::min(a, b));
+      t1 = std::min(1.0, std::max(a, b));
+      if (t0 > t1) return false;
+    }
+    const double alpha = frame.forward.dot(d), beta = frame.lateral.dot(d);
+    const double a0 = alpha - t0 * df, b0 = beta - t0 * dl;
+    const double a1 = alpha - t1 * df, b1 = beta - t1 * dl;
+    // Wedge sides: -a sin h + b cos h <= 0 and -a sin h - b cos h <= 0.
+    if (std::min(-a0 * sin_h + b0 * cos_h, -a1 * sin_h + b1 * cos_h) > rho) {
+      return false;
+    }
+    if (std::min(-a0 * sin_h - b0 * cos_h, -a1 * sin_h - b1 * cos_h) > rho) {
+      return false;
+    }
+    // Distance from the apex to the segment e(t0) e(t1) against max range.
+    const double ea = a1 - a0, eb = b1 - b0;
+    const double len_sq = ea * ea + eb * eb;
+    double u = len_sq > 0.0 ? -(a0 * ea + b0 * eb) / len_sq : 0.0;
+    u = std::clamp(u, 0.0, 1.0);
+    const double qa = a0 + u * ea, qb = b0 + u * eb;
+    const double reach = r_max + rho;
+    return qa * qa + qb * qb <= reach * reach;
+  };
+
+  int64_t candidates = 0;
+  int64_t in_fan = 0;
+  thread_local std::vector<std::pair<int32_t, double>> crossings;
+  crossings.clear();
+  auto on_node = [&](int32_t node, const Vec3& position) {
+    ++candidates;
+    const double c = frame.normal.dot(position - pu);
+    if (half_thickness == 0.0) {
+      const double t_star = c / denom;
+      if (t_star < 0.0 || t_star > 1.0) return;
+      if (InFanAt(frame, pu + t_star * dp, position, node)) {
+        crossings.emplace_back(node, t_star);
+      }
+      return;
+    }
+    // Slab: |c - t denom| <= h / 2 for t in [t0, t1] within [0, 1]. Poses
+    // tested: t* clipped to the interval, then `thickness_samples` evenly
+    // spaced times in it.
+    double t0 = 0.0, t1 = 1.0, t_star = 0.5;
+    if (parallel) {
+      if (std::abs(c) > half_thickness) return;
+    } else {
+      const double a = (c - half_thickness) / denom;
+      const double b = (c + half_thickness) / denom;
+      t0 = std::max(0.0, std::min(a, b));
+      t1 = std::min(1.0, std::max(a, b));
+      if (t0 > t1) return;
+      t_star = std::clamp(c / denom, t0, t1);
+    }
+    auto try_time = [&](double t) {
+      if (!InFanAt(frame, pu + t * dp, position, node)) return;
+      crossings.emplace_back(node, t);
+    };
+    try_time(t_star);
+    const int k = options_.thickness_samples;
+    for (int i = 0; i < k; ++i) {
+      try_time(k == 1 ? 0.5 * (t0 + t1)
+                      : t0 + (t1 - t0) * static_cast<double>(i) /
+                                 static_cast<double>(k - 1));
+    }
+  };
+  index_.Visit(may_intersect, on_node);
+
+  // Tree order -> node order (then time: deterministic for thick beams).
+  std::sort(crossings.begin(), crossings.end());
+  for (size_t i = 0; i < crossings.size(); ++i) {
+    if (i == 0 || crossings[i].first != crossings[i - 1].first) ++in_fan;
+    nodes->push_back(crossings[i].first);
+    positions->push_back(pu + crossings[i].second * dp);
+  }
+  if (stats != nullptr) {
+    stats->candidates += candidates;
+    stats->in_fan += in_fan;
+  }
+}
+
+std::vector<int32_t> SonarModel::ObserveArc(const Configuration& from,
+                                            const Configuration& to,
+                                            double yaw,
+                                            ObserveStats* stats) const {
+  thread_local std::vector<int32_t> pose_node;
+  thread_local std::vector<Vec3> pose_position;
+  thread_local std::vector<Vec3> pose_target;
+  thread_local std::vector<uint8_t> occluded;
+  ObserveStats local;
+  local.arcs = 1;
+  SweptFanPoses(from, to, yaw, &pose_node, &pose_position, &local);
+
+  pose_target.resize(pose_node.size());
+  for (size_t i = 0; i < pose_node.size(); ++i) {
+    pose_target[i] = structure_.nodes[pose_node[i]].position;
+  }
+  occluded.assign(pose_node.size(), 0);
+  rays_.OccludedBatch(pose_position, pose_target, occluded);
+  local.rays = static_cast<int64_t>(pose_node.size());
+
+  std::vector<int32_t> observed;
+  for (size_t i = 0; i < pose_node.size(); ++i) {
+    if (occluded[i]) continue;
+    // Poses of one node are consecutive: record it once.
+    if (observed.empty() || observed.back() != pose_node[i]) {
+      observed.push_back(pose_node[i]);
+    }
+  }
+  local.observed = static_cast<int64_t>(observed.size());
+  if (stats != nullptr) *stats += local;
+  return observed;
+}
+
+}  // namespace coverwalk

@@ -61,7 +61,8 @@ struct SonarFrame {
 // Counters of one or many ObserveArc calls (added up by the caller).
 struct ObserveStats {
   int64_t arcs = 0;
-  int64_t candidates = 0;   // nodes within max range of the segment
+  int64_t candidates = 0;   // nodes tested exactly: those in the index's
+                            // leaves that may meet the swept fan
   int64_t in_fan = 0;       // passed crossing, range, fov and incidence
   int64_t rays = 0;         // sight lines cast
   int64_t observed = 0;
@@ -87,6 +88,17 @@ class SonarModel {
                                   const Configuration& to,
                                   ObserveStats* stats = nullptr) const;
 
+  // The first stage of ObserveArc, before any sight line: the candidate
+  // nodes of the arc whose fan crossing passes range, field of view and
+  // incidence, each with the sensor position(s) to test its line of sight
+  // from (several per node with a beam thickness). `nodes` ascending, with
+  // the poses of one node consecutive; `positions` parallel to it.
+  // ObserveArc = SweptFanPoses + RayCaster::OccludedBatch.
+  void SweptFanPoses(const Configuration& from, const Configuration& to,
+                     double yaw, std::vector<int32_t>* nodes,
+                     std::vector<Vec3>* positions,
+                     ObserveStats* stats = nullptr) const;
+
   // Range, field of view, slab and incidence of node `node` from one static
   // pose; no line of sight.
   bool InFan(const SonarPose& pose, int32_t node) const;
@@ -97,10 +109,12 @@ class SonarModel {
   const Structure& structure() const { return structure_; }
 
  private:
-  bool InFanAt(const SonarFrame& frame, const Vec3& p, int32_t node) const;
+  bool InFanAt(const SonarFrame& frame, const Vec3& p, const Vec3& s,
+               int32_t node) const;
 
   SonarOptions options_;
   double cos_half_fov_ = 0.0;
+  double sin_half_fov_ = 0.0;
   double tan_half_fov_ = 0.0;
   double cos_max_incidence_ = 0.0;
   const Structure& structure_;
