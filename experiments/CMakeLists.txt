@@ -8,11 +8,12 @@ add_library(coverwalk_experiments
 add_library(coverwalk::experiments ALIAS coverwalk_experiments)
 target_include_directories(coverwalk_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coverwalk_experiments
-  PUBLIC coverwalk::core coverwalk::solvers yaml-cpp
+  PUBLIC coverwalk::core coverwalk::solvers yaml-cpp CLI11::CLI11
   PRIVATE coverwalk_warnings)
 
 add_executable(coverwalk coverwalk_main.cc)
 target_link_libraries(coverwalk PRIVATE coverwalk::experiments coverwalk_warnings)
+target_compile_definitions(coverwalk PRIVATE COVERWALK_VERSION="${PROJECT_VERSION}")
 
 if(COVERWALK_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,0 +1,28 @@
+// The verbs of the `coverwalk` command line.
+//
+// Each verb lives in its own xxx_command.{h,cc} and offers
+//   void RegisterXxxCommand(CLI::App& app, CommandAction* action);
+// which adds its CLI11 subcommand to `app`. When the subcommand is chosen,
+// its parse callback stores in *action what to run; coverwalk_main.cc parses,
+// runs the action and maps the outcome to an exit code:
+//   0  success
+//   1  unexpected failure (a bug or an environment problem)
+//   2  bad input: a command-line error or an InputError (message on stderr,
+//      starting with "error: "; nothing that looks like a result on stdout)
+#pragma once
+
+#include <functional>
+
+namespace coverwalk {
+
+enum ExitCode : int {
+  kExitOk = 0,
+  kExitFailure = 1,
+  kExitBadInput = 2,
+};
+
+// Runs the chosen verb and returns its exit code. Throws InputError for bad
+// input; any other exception is an unexpected failure.
+using CommandAction = std::function<int()>;
+
+}  // namespace coverwalk

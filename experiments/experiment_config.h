@@ -1,0 +1,147 @@
+// One experiment, as a YAML file: the structure to inspect, the vehicle, the
+// sonar, and optionally the C-space box and the start configuration.
+//
+// The YAML maps onto the options structs of core/, whose in-class defaults
+// are the defaults: a key not given keeps the struct's default. Every key is
+// checked (type, range, spelling) by experiments/config_reader.h, then every
+// options struct's IsValid. Unknown keys and unknown sections are errors.
+//
+// Schema (units: metres and degrees; angles in the file are degrees, the
+// structs hold radians where their comments say so):
+//
+//   seed: 1                      # planner seed (non-negative integer)
+//   structure:                   # required
+//     spacing: 0.5               # m, max node step; 0 = the mesh vertices
+//     parts:                     # required, one or more
+//       - name: hull             # optional; default: the file stem or the
+//                                # procedural kind, made unique (sphere_2)
+//         role: inspect          # inspect | obstacle (default inspect)
+//         mesh: ../meshes/x.stl  # relative to the config's folder, or
+//                                # absolute
+//         scale: 0.001           # file units -> metres (> 0, default 1)
+//         translate: [0, 0, 0]   # m
+//         rotate_deg: [0, 0, 0]  # roll, pitch, yaw about x, y, z:
+//                                # R = Rz(yaw) Ry(pitch) Rx(roll)
+//         crop: {min: [x, y, z], max: [x, y, z]}  # m, after scale+transform
+//         submeshes: [name, ...] # keep only these sub-meshes (default all)
+//         weld_tolerance: 0.0    # m, 0 welds exactly equal vertices only
+//       - procedural: sphere     # sphere | cubes | tubes, instead of mesh:
+//         radius: 5              # sphere: m
+//         segments: 24           # sphere: >= 3
+//         rings: 20              # sphere: >= 1 (24 * 20 + 2 poles = 482)
+//         center: [0, 0, 0]      # sphere: m
+//         count: 6               # cubes: >= 1
+//         edge: 1                # cubes: m
+//         region: {min: [-5, -5, -5], max: [5, 5, 5]}  # cubes: m, centres
+//         min_gap: 1             # cubes: m between cube surfaces
+//         seed: 1                # cubes: placement seed
+//         max_tries: 10000       # cubes: draws before giving up
+//         tubes: 4               # tubes: >= 2
+//         size: 10               # tubes: m, extent of the weave
+//         tube_radius: 0.5       # tubes: m
+//         around: 8              # tubes: >= 3
+//         along: 40              # tubes: >= 8 and >= 4 waves
+//         waves: 2               # tubes: over-under waves per loop, >= 1
+//         # name, role, scale, translate and rotate_deg apply to procedural
+//         # parts too (for tubes, `scale` is the part scale, which is the same
+//         # as InterwovenTubesOptions::scale: every coordinate is multiplied);
+//         # crop, submeshes and weld_tolerance are for mesh parts only.
+//         # Exactly one of mesh / procedural per part; at least one part
+//         # must have role inspect.
+//   vehicle:
+//     radius: 1.0                # m, bounding sphere of the hull + margin
+//   sonar:
+//     field_of_view_deg: 30      # full fan angle, 0 < x < 180
+//     min_range: 1               # m
+//     max_range: 10              # m, > min_range
+//     beam_thickness: 0          # m, 0 = a plane
+//     thickness_samples: 8       # poses tested per slab interval
+//     limit_incidence: false
+//     max_incidence_deg: 75      # from the node's normal, 0 < x <= 90
+//   cspace:                      # optional; when absent the planner uses
+//                                # the scene's box grown by max_range
+//     min: [x, y, z]             # m, required in the section
+//     max: [x, y, z]             # m, required in the section
+//     min_pitch_deg: -90         # -90 <= x <= 90
+//     max_pitch_deg: 90
+//   start:                       # optional start configuration q0
+//     position: [x, y, z]        # m, required in the section; inside cspace
+//     pitch_deg: 0               # sonar pitch, -90 <= x <= 90
+//
+// Sections `planner:` and `solver:` are not accepted yet (later issues).
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+#include "core/mesh_loader.h"
+#include "core/procedural_structures.h"
+#include "core/scene.h"
+#include "core/sonar_model.h"
+#include "core/structure.h"
+#include "core/vehicle_model.h"
+
+namespace coverwalk {
+
+enum class ProceduralKind { kSphere, kCubes, kTubes };
+const char* ProceduralKindName(ProceduralKind kind);  // "sphere", ...
+
+// One entry of structure.parts.
+struct PartConfig {
+  std::string name;
+  PartRole role = PartRole::kInspect;
+  // Key path of the entry for messages, e.g. "structure.parts[0]"; empty for
+  // a part made in code (e.g. from a bare mesh file on the command line).
+  std::string key_path;
+
+  // A mesh part: `mesh` as written, `mesh_path` resolved against the config
+  // file's folder (absolute, normalised). Both empty for a procedural part.
+  std::string mesh;
+  std::string mesh_path;
+
+  // A procedural part: the kind and its options (only the kind's struct is
+  // used).
+  std::optional<ProceduralKind> procedural;
+  UvSphereOptions sphere;
+  RandomCubesOptions cubes;
+  InterwovenTubesOptions tubes;
+
+  // scale, transform (from translate and rotate_deg), crop, sub-meshes and
+  // cleaning. Procedural parts use scale and transform only.
+  MeshLoadOptions load;
+  Vec3 translate = Vec3::Zero();   // m, as given
+  Vec3 rotate_deg = Vec3::Zero();  // roll, pitch, yaw [deg], as given
+
+  bool is_procedural() const { return procedural.has_value(); }
+};
+
+struct ExperimentConfig {
+  // The config file as given (messages name it); empty when made in code.
+  std::string source_path;
+  uint64_t seed = 1;
+  StructureOptions structure;
+  std::vector<PartConfig> parts;
+  VehicleOptions vehicle;
+  SonarOptions sonar;
+  std::optional<CspaceBox> cspace;
+  std::optional<Configuration> start;
+};
+
+// Reads, overrides ("key.path=value", applied to the YAML tree before any
+// check) and validates an experiment config. Throws InputError whose message
+// starts with `path` and the key path.
+ExperimentConfig LoadExperimentConfig(
+    const std::string& path, const std::vector<std::string>& overrides = {});
+
+// One inspected part loaded from `mesh_path` with every default (name = the
+// file stem). The file itself is read later, by BuildScene.
+ExperimentConfig MeshFileExperimentConfig(const std::string& mesh_path);
+
+// Rz(yaw) * Ry(pitch) * Rx(roll) from degrees, then the translation:
+// p -> translate + R p.
+Eigen::Isometry3d PartTransform(const Vec3& translate, const Vec3& rotate_deg);
+
+}  // namespace coverwalk

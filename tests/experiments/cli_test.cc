@@ -1,0 +1,296 @@
+// End-to-end tests of the `coverwalk` executable: run it, capture stdout and
+// stderr through temp files, check exit codes and printed counts.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+class TempDir {
+ public:
+  TempDir() {
+    static std::atomic<int> counter{0};
+    path_ = fs::temp_directory_path() /
+            ("coverwalk_cli_test_" + std::to_string(::getpid()) + "_" +
+             std::to_string(counter++));
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+  std::string Write(const std::string& name, const std::string& text) const {
+    const fs::path file = path_ / name;
+    fs::create_directories(file.parent_path());
+    std::ofstream(file) << text;
+    return file.string();
+  }
+
+ private:
+  fs::path path_;
+};
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string ShellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+// Runs `coverwalk <args>` (args already shell-quoted as needed).
+RunResult Coverwalk(const std::string& args) {
+  TempDir dir;
+  const fs::path out = dir.path() / "stdout";
+  const fs::path err = dir.path() / "stderr";
+  const std::string command = ShellQuote(COVERWALK_BINARY) + " " + args +
+                              " > " + ShellQuote(out.string()) + " 2> " +
+                              ShellQuote(err.string());
+  const int status = std::system(command.c_str());
+  RunResult run;
+  if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
+  run.out = ReadAll(out);
+  run.err = ReadAll(err);
+  return run;
+}
+
+std::string SourcePath(const std::string& relative) {
+  return ShellQuote(std::string(COVERWALK_SOURCE_DIR) + "/" + relative);
+}
+
+// The integer after "<label>:" on the first line that holds it.
+std::optional<long> Count(const std::string& text, const std::string& label) {
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    const size_t at = line.find(label + ":");
+    if (at == std::string::npos) continue;
+    std::istringstream rest(line.substr(at + label.size() + 1));
+    long value = 0;
+    if (rest >> value) return value;
+  }
+  return std::nullopt;
+}
+
+// The rest of the first line holding "<label>:", without leading spaces.
+std::string Value(const std::string& text, const std::string& label) {
+  std::istringstream lines(text);
+  std::string line;
+  while (std::getline(lines, line)) {
+    const size_t at = line.find(label + ":");
+    if (at == std::string::npos) continue;
+    const std::string rest = line.substr(at + label.size() + 1);
+    const size_t first = rest.find_first_not_of(' ');
+    return first == std::string::npos ? "" : rest.substr(first);
+  }
+  return "";
+}
+
+bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+std::string Describe(const RunResult& run) {
+  return "exit " + std::to_string(run.exit_code) + "\n--- stdout\n" + run.out +
+         "--- stderr\n" + run.err;
+}
+
+// An ASCII STL tetrahedron: 4 triangles, closed, corners repeated per
+// triangle as STL does.
+const char kTetrahedron[] =
+    "solid tet\n"
+    "facet normal 0 0 -1\n outer loop\n"
+    "  vertex 0 0 0\n  vertex 0 1 0\n  vertex 1 0 0\n"
+    " endloop\nendfacet\n"
+    "facet normal 0 -1 0\n outer loop\n"
+    "  vertex 0 0 0\n  vertex 1 0 0\n  vertex 0 0 1\n"
+    " endloop\nendfacet\n"
+    "facet normal -1 0 0\n outer loop\n"
+    "  vertex 0 0 0\n  vertex 0 0 1\n  vertex 0 1 0\n"
+    " endloop\nendfacet\n"
+    "facet normal 1 1 1\n outer loop\n"
+    "  vertex 1 0 0\n  vertex 0 1 0\n  vertex 0 0 1\n"
+    " endloop\nendfacet\n"
+    "endsolid tet\n";
+
+TEST(CoverwalkCli, HelpListsTheMeshInfoVerb) {
+  const RunResult run = Coverwalk("--help");
+  EXPECT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "mesh-info")) << Describe(run);
+}
+
+TEST(CoverwalkCli, VersionPrintsTheProjectVersion) {
+  const RunResult run = Coverwalk("--version");
+  EXPECT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "coverwalk ")) << Describe(run);
+}
+
+TEST(CoverwalkCli, MeshInfoHelpDescribesItsOptions) {
+  const RunResult run = Coverwalk("mesh-info --help");
+  EXPECT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "--spacing")) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "--quiet")) << Describe(run);
+}
+
+TEST(CoverwalkCli, UsageErrorsExitWith2) {
+  for (const char* args :
+       {"", "no-such-verb", "mesh-info", "mesh-info x.yaml --no-such-option",
+        "mesh-info x.yaml --spacing abc"}) {
+    SCOPED_TRACE(args);
+    const RunResult run = Coverwalk(args);
+    EXPECT_EQ(run.exit_code, 2) << Describe(run);
+    EXPECT_TRUE(run.err.starts_with("error: ")) << Describe(run);
+    EXPECT_TRUE(run.out.empty()) << Describe(run);
+  }
+}
+
+TEST(CoverwalkCli, MeshInfoOnThePaperSphereCounts482NodesAnd960Triangles) {
+  const RunResult run = Coverwalk(
+      "mesh-info " + SourcePath("configs/sphere.yaml") + " --spacing 0");
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_EQ(Count(run.out, "structure nodes"), 482) << Describe(run);
+  EXPECT_EQ(Count(run.out, "triangles"), 960) << Describe(run);  // the part
+  const size_t scene_at = run.out.find("\nscene\n");
+  ASSERT_NE(scene_at, std::string::npos) << Describe(run);
+  const std::string scene = run.out.substr(scene_at);
+  EXPECT_EQ(Value(scene, "triangles"), "960 (inspected 960, obstacle 0)")
+      << Describe(run);
+  EXPECT_EQ(Value(run.out, "surface"), "closed, 1 part") << Describe(run);
+  EXPECT_TRUE(run.err.empty()) << Describe(run);
+}
+
+TEST(CoverwalkCli, QuietPrintsOnlyTheSceneTotals) {
+  const RunResult run =
+      Coverwalk("mesh-info " + SourcePath("configs/sphere.yaml") +
+                " --spacing 0 --quiet");
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_EQ(Count(run.out, "structure nodes"), 482) << Describe(run);
+  EXPECT_FALSE(Contains(run.out, "part 0")) << Describe(run);
+}
+
+TEST(CoverwalkCli, SpacingOptionReplacesTheConfigSpacing) {
+  const RunResult dense =
+      Coverwalk("mesh-info " + SourcePath("configs/sphere.yaml") +
+                " --spacing 0.5 --quiet");
+  ASSERT_EQ(dense.exit_code, 0) << Describe(dense);
+  const std::optional<long> nodes = Count(dense.out, "structure nodes");
+  ASSERT_TRUE(nodes.has_value()) << Describe(dense);
+  EXPECT_GT(*nodes, 482) << Describe(dense);
+
+  const RunResult negative = Coverwalk(
+      "mesh-info " + SourcePath("configs/sphere.yaml") + " --spacing=-1");
+  EXPECT_EQ(negative.exit_code, 2) << Describe(negative);
+  EXPECT_TRUE(negative.err.starts_with("error: ")) << Describe(negative);
+  EXPECT_TRUE(negative.out.empty()) << Describe(negative);
+}
+
+TEST(CoverwalkCli, MeshInfoOnAMeshFileLoadsItAsOneInspectedPart) {
+  TempDir dir;
+  const std::string stl = dir.Write("tet.stl", kTetrahedron);
+  const RunResult run =
+      Coverwalk("mesh-info " + ShellQuote(stl) + " --spacing 0");
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "part 0: tet\n")) << Describe(run);
+  EXPECT_EQ(Value(run.out, "role"), "inspect") << Describe(run);
+  EXPECT_TRUE(Value(run.out, "vertices").ends_with("-> 4 cleaned"))
+      << Describe(run);
+  EXPECT_TRUE(Value(run.out, "triangles").ends_with("-> 4 cleaned"))
+      << Describe(run);
+  EXPECT_EQ(Count(run.out, "structure nodes"), 4) << Describe(run);
+  EXPECT_EQ(Value(run.out, "surface"), "closed, 1 part") << Describe(run);
+}
+
+TEST(CoverwalkCli, OpenMeshWarnsOnStderr) {
+  TempDir dir;
+  // One triangle: three boundary edges.
+  const std::string stl = dir.Write(
+      "tri.stl",
+      "solid t\nfacet normal 0 0 1\n outer loop\n  vertex 0 0 0\n"
+      "  vertex 1 0 0\n  vertex 0 1 0\n endloop\nendfacet\nendsolid t\n");
+  const RunResult run = Coverwalk("mesh-info " + ShellQuote(stl));
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "warning: part 'tri'")) << Describe(run);
+  EXPECT_EQ(Value(run.out, "surface"), "open, 1 part") << Describe(run);
+}
+
+TEST(CoverwalkCli, MissingMeshFileExitsWith2AndNamesThePath) {
+  TempDir dir;
+  const std::string config =
+      dir.Write("configs/c.yaml",
+                "structure:\n  parts:\n    - mesh: ../meshes/missing.stl\n");
+  const RunResult run = Coverwalk("mesh-info " + ShellQuote(config));
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(
+      run.err.starts_with("error: " + config + ": structure.parts[0].mesh: "))
+      << Describe(run);
+  EXPECT_TRUE(
+      Contains(run.err, (dir.path() / "meshes" / "missing.stl").string()))
+      << Describe(run);
+  EXPECT_FALSE(Contains(run.out, "structure nodes")) << Describe(run);
+  EXPECT_TRUE(run.out.empty()) << Describe(run);
+}
+
+TEST(CoverwalkCli, MissingBareMeshFileExitsWith2) {
+  const RunResult run = Coverwalk("mesh-info /nonexistent/hull.stl");
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(run.err.starts_with("error: ")) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "/nonexistent/hull.stl")) << Describe(run);
+  EXPECT_TRUE(run.out.empty()) << Describe(run);
+}
+
+TEST(CoverwalkCli, ConfigErrorsExitWith2WithTheMessage) {
+  TempDir dir;
+  const std::string config = dir.Write(
+      "c.yaml",
+      "structure:\n  parts:\n    - procedural: sphere\nsonar: {max_rnge: 3}\n");
+  const RunResult run = Coverwalk("mesh-info " + ShellQuote(config));
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(run.err.starts_with("error: " + config +
+                                  ": sonar.max_rnge: unknown key; did you "
+                                  "mean 'max_range'?"))
+      << Describe(run);
+  EXPECT_TRUE(run.out.empty()) << Describe(run);
+}
+
+TEST(CoverwalkCli, MeshInfoOnTheBundledConfigs) {
+  for (const char* name : {"cubes", "tubes", "stern_section"}) {
+    SCOPED_TRACE(name);
+    const RunResult run = Coverwalk(
+        "mesh-info " + SourcePath(std::string("configs/") + name + ".yaml") +
+        " --quiet");
+    ASSERT_EQ(run.exit_code, 0) << Describe(run);
+    const std::optional<long> nodes = Count(run.out, "structure nodes");
+    ASSERT_TRUE(nodes.has_value()) << Describe(run);
+    EXPECT_GT(*nodes, 0) << Describe(run);
+  }
+}
+
+}  // namespace

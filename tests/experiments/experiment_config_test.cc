@@ -1,0 +1,538 @@
+#include "experiments/experiment_config.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/errors.h"
+#include "experiments/scene_builder.h"
+
+namespace coverwalk {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A fresh folder under the system temp dir, removed with its contents.
+class TempDir {
+ public:
+  TempDir() {
+    static std::atomic<int> counter{0};
+    path_ = fs::temp_directory_path() /
+            ("coverwalk_experiment_config_test_" + std::to_string(::getpid()) +
+             "_" + std::to_string(counter++));
+    fs::create_directories(path_);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path_, ec);
+  }
+  const fs::path& path() const { return path_; }
+  // Writes `text` to `name` (sub-folders created) and returns its path.
+  std::string Write(const std::string& name, const std::string& text) const {
+    const fs::path file = path_ / name;
+    fs::create_directories(file.parent_path());
+    std::ofstream(file) << text;
+    return file.string();
+  }
+
+ private:
+  fs::path path_;
+};
+
+std::string ErrorOf(const std::function<void()>& fn) {
+  try {
+    fn();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "expected an InputError";
+  return "";
+}
+
+bool StartsWith(const std::string& text, const std::string& prefix) {
+  return text.rfind(prefix, 0) == 0;
+}
+bool Contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+const char kMinimal[] =
+    "structure:\n"
+    "  parts:\n"
+    "    - procedural: sphere\n";
+
+// Loads kMinimal with `extra` appended.
+ExperimentConfig LoadWith(const TempDir& dir, const std::string& extra,
+                          const std::vector<std::string>& overrides = {}) {
+  return LoadExperimentConfig(
+      dir.Write("config.yaml", std::string(kMinimal) + extra), overrides);
+}
+
+// The error of loading `yaml`, with the config path replaced by "CONFIG".
+std::string LoadError(const std::string& yaml,
+                      const std::vector<std::string>& overrides = {}) {
+  TempDir dir;
+  const std::string path = dir.Write("config.yaml", yaml);
+  std::string message = ErrorOf([&] { LoadExperimentConfig(path, overrides); });
+  if (StartsWith(message, path))
+    message = "CONFIG" + message.substr(path.size());
+  return message;
+}
+
+TEST(ExperimentConfig, KeysNotGivenKeepTheCoreStructDefaults) {
+  TempDir dir;
+  const ExperimentConfig config = LoadWith(dir, "");
+  const SonarOptions sonar;
+  EXPECT_EQ(config.sonar.field_of_view_deg, sonar.field_of_view_deg);
+  EXPECT_EQ(config.sonar.min_range, sonar.min_range);
+  EXPECT_EQ(config.sonar.max_range, sonar.max_range);
+  EXPECT_EQ(config.sonar.beam_thickness, sonar.beam_thickness);
+  EXPECT_EQ(config.sonar.thickness_samples, sonar.thickness_samples);
+  EXPECT_EQ(config.sonar.limit_incidence, sonar.limit_incidence);
+  EXPECT_EQ(config.sonar.max_incidence_deg, sonar.max_incidence_deg);
+  EXPECT_EQ(config.vehicle.radius, VehicleOptions().radius);
+  EXPECT_EQ(config.structure.spacing, StructureOptions().spacing);
+  EXPECT_EQ(config.seed, ExperimentConfig().seed);
+  EXPECT_FALSE(config.cspace.has_value());
+  EXPECT_FALSE(config.start.has_value());
+
+  ASSERT_EQ(config.parts.size(), 1u);
+  const PartConfig& part = config.parts[0];
+  const UvSphereOptions sphere;
+  EXPECT_EQ(part.name, "sphere");
+  EXPECT_EQ(part.role, PartRole::kInspect);
+  EXPECT_EQ(part.procedural, ProceduralKind::kSphere);
+  EXPECT_EQ(part.sphere.radius, sphere.radius);
+  EXPECT_EQ(part.sphere.segments, sphere.segments);
+  EXPECT_EQ(part.sphere.rings, sphere.rings);
+  EXPECT_EQ(part.sphere.center, sphere.center);
+  const MeshLoadOptions load;
+  EXPECT_EQ(part.load.scale, load.scale);
+  EXPECT_TRUE(part.load.transform.isApprox(load.transform));
+  EXPECT_FALSE(part.load.crop_box.has_value());
+  EXPECT_TRUE(part.load.submeshes.empty());
+  EXPECT_EQ(part.load.cleaning.weld_tolerance, load.cleaning.weld_tolerance);
+  EXPECT_EQ(part.key_path, "structure.parts[0]");
+}
+
+TEST(ExperimentConfig, ProceduralDefaultsAreTheCoreStructDefaults) {
+  TempDir dir;
+  const ExperimentConfig config = LoadExperimentConfig(dir.Write(
+      "config.yaml",
+      "structure:\n  parts:\n    - procedural: cubes\n    - procedural: "
+      "tubes\n"));
+  const RandomCubesOptions cubes;
+  const PartConfig& c = config.parts[0];
+  EXPECT_EQ(c.cubes.count, cubes.count);
+  EXPECT_EQ(c.cubes.edge, cubes.edge);
+  EXPECT_EQ(c.cubes.region.min, cubes.region.min);
+  EXPECT_EQ(c.cubes.region.max, cubes.region.max);
+  EXPECT_EQ(c.cubes.min_gap, cubes.min_gap);
+  EXPECT_EQ(c.cubes.seed, cubes.seed);
+  EXPECT_EQ(c.cubes.max_tries, cubes.max_tries);
+  const InterwovenTubesOptions tubes;
+  const PartConfig& t = config.parts[1];
+  EXPECT_EQ(t.tubes.tubes, tubes.tubes);
+  EXPECT_EQ(t.tubes.size, tubes.size);
+  EXPECT_EQ(t.tubes.tube_radius, tubes.tube_radius);
+  EXPECT_EQ(t.tubes.around, tubes.around);
+  EXPECT_EQ(t.tubes.along, tubes.along);
+  EXPECT_EQ(t.tubes.waves, tubes.waves);
+  EXPECT_EQ(t.tubes.scale, tubes.scale);
+}
+
+TEST(ExperimentConfig, ReadsEverySection) {
+  TempDir dir;
+  const std::string path =
+      dir.Write("configs/full.yaml",
+                "seed: 42\n"
+                "structure:\n"
+                "  spacing: 0.25\n"
+                "  parts:\n"
+                "    - name: hull\n"
+                "      role: obstacle\n"
+                "      mesh: ../meshes/hull.stl\n"
+                "      scale: 0.001\n"
+                "      translate: [1, 2, 3]\n"
+                "      rotate_deg: [0, 0, 90]\n"
+                "      crop: {min: [-1, -2, -3], max: [1, 2, 3]}\n"
+                "      submeshes: [blade, hub]\n"
+                "      weld_tolerance: 0.001\n"
+                "    - procedural: sphere\n"
+                "      radius: 2\n"
+                "      segments: 8\n"
+                "      rings: 4\n"
+                "      center: [0, 0, 1]\n"
+                "    - procedural: cubes\n"
+                "      count: 3\n"
+                "      edge: 2\n"
+                "      region: {min: [-10, -10, -10], max: [10, 10, 10]}\n"
+                "      min_gap: 0.5\n"
+                "      seed: 7\n"
+                "      max_tries: 50\n"
+                "    - procedural: tubes\n"
+                "      tubes: 3\n"
+                "      size: 20\n"
+                "      tube_radius: 1\n"
+                "      around: 6\n"
+                "      along: 16\n"
+                "      waves: 3\n"
+                "      scale: 2\n"
+                "vehicle: {radius: 1.5}\n"
+                "sonar:\n"
+                "  field_of_view_deg: 40\n"
+                "  min_range: 0.5\n"
+                "  max_range: 12\n"
+                "  beam_thickness: 0.1\n"
+                "  thickness_samples: 4\n"
+                "  limit_incidence: true\n"
+                "  max_incidence_deg: 60\n"
+                "cspace:\n"
+                "  min: [-20, -20, -10]\n"
+                "  max: [20, 20, 10]\n"
+                "  min_pitch_deg: -45\n"
+                "  max_pitch_deg: 90\n"
+                "start: {position: [0, -15, 0], pitch_deg: 30}\n");
+  const ExperimentConfig config = LoadExperimentConfig(path);
+  EXPECT_EQ(config.source_path, path);
+  EXPECT_EQ(config.seed, 42u);
+  EXPECT_EQ(config.structure.spacing, 0.25);
+  ASSERT_EQ(config.parts.size(), 4u);
+
+  const PartConfig& hull = config.parts[0];
+  EXPECT_EQ(hull.name, "hull");
+  EXPECT_EQ(hull.role, PartRole::kObstacle);
+  EXPECT_FALSE(hull.is_procedural());
+  EXPECT_EQ(hull.mesh, "../meshes/hull.stl");
+  EXPECT_EQ(hull.mesh_path, (dir.path() / "meshes" / "hull.stl").string());
+  EXPECT_EQ(hull.load.scale, 0.001);
+  EXPECT_EQ(hull.translate, Vec3(1, 2, 3));
+  EXPECT_EQ(hull.rotate_deg, Vec3(0, 0, 90));
+  ASSERT_TRUE(hull.load.crop_box.has_value());
+  EXPECT_EQ(hull.load.crop_box->min, Vec3(-1, -2, -3));
+  EXPECT_EQ(hull.load.crop_box->max, Vec3(1, 2, 3));
+  EXPECT_EQ(hull.load.submeshes, (std::vector<std::string>{"blade", "hub"}));
+  EXPECT_EQ(hull.load.cleaning.weld_tolerance, 0.001);
+  // Yaw 90 deg maps x to y, then the translation.
+  EXPECT_TRUE((hull.load.transform * Vec3(1, 0, 0)).isApprox(Vec3(1, 3, 3)));
+
+  const PartConfig& sphere = config.parts[1];
+  EXPECT_EQ(sphere.name, "sphere");
+  EXPECT_EQ(sphere.role, PartRole::kInspect);
+  EXPECT_EQ(sphere.sphere.radius, 2.0);
+  EXPECT_EQ(sphere.sphere.segments, 8);
+  EXPECT_EQ(sphere.sphere.rings, 4);
+  EXPECT_EQ(sphere.sphere.center, Vec3(0, 0, 1));
+
+  const PartConfig& cubes = config.parts[2];
+  EXPECT_EQ(cubes.cubes.count, 3);
+  EXPECT_EQ(cubes.cubes.edge, 2.0);
+  EXPECT_EQ(cubes.cubes.region.min, Vec3(-10, -10, -10));
+  EXPECT_EQ(cubes.cubes.min_gap, 0.5);
+  EXPECT_EQ(cubes.cubes.seed, 7u);
+  EXPECT_EQ(cubes.cubes.max_tries, 50);
+
+  const PartConfig& tubes = config.parts[3];
+  EXPECT_EQ(tubes.tubes.tubes, 3);
+  EXPECT_EQ(tubes.tubes.size, 20.0);
+  EXPECT_EQ(tubes.tubes.tube_radius, 1.0);
+  EXPECT_EQ(tubes.tubes.around, 6);
+  EXPECT_EQ(tubes.tubes.along, 16);
+  EXPECT_EQ(tubes.tubes.waves, 3);
+  EXPECT_EQ(tubes.load.scale, 2.0);  // the part scale (see the schema)
+
+  EXPECT_EQ(config.vehicle.radius, 1.5);
+  EXPECT_EQ(config.sonar.field_of_view_deg, 40.0);
+  EXPECT_EQ(config.sonar.min_range, 0.5);
+  EXPECT_EQ(config.sonar.max_range, 12.0);
+  EXPECT_EQ(config.sonar.beam_thickness, 0.1);
+  EXPECT_EQ(config.sonar.thickness_samples, 4);
+  EXPECT_TRUE(config.sonar.limit_incidence);
+  EXPECT_EQ(config.sonar.max_incidence_deg, 60.0);
+
+  ASSERT_TRUE(config.cspace.has_value());
+  EXPECT_EQ(config.cspace->box.min, Vec3(-20, -20, -10));
+  EXPECT_EQ(config.cspace->box.max, Vec3(20, 20, 10));
+  EXPECT_DOUBLE_EQ(config.cspace->min_pitch, -kPi / 4);
+  EXPECT_EQ(config.cspace->max_pitch, kPi / 2);  // exact at 90 deg
+  ASSERT_TRUE(config.start.has_value());
+  EXPECT_EQ(config.start->position, Vec3(0, -15, 0));
+  EXPECT_DOUBLE_EQ(config.start->pitch, kPi / 6);
+}
+
+TEST(ExperimentConfig, RotationIsRzRyRxOfRollPitchYaw) {
+  const Eigen::Isometry3d t = PartTransform(Vec3::Zero(), Vec3(90, 0, 90));
+  // Rx(90) maps y to z; Rz(90) leaves z alone: y -> z.
+  EXPECT_TRUE((t * Vec3(0, 1, 0)).isApprox(Vec3(0, 0, 1)));
+  // Rx(90) leaves x; Rz(90) maps x to y.
+  EXPECT_TRUE((t * Vec3(1, 0, 0)).isApprox(Vec3(0, 1, 0)));
+  const Eigen::Isometry3d p = PartTransform(Vec3(0, 0, 5), Vec3(0, 90, 0));
+  // Ry(90) maps x to -z, then the translation.
+  EXPECT_TRUE((p * Vec3(1, 0, 0)).isApprox(Vec3(0, 0, 4)));
+}
+
+TEST(ExperimentConfig, MisspeltKeyGivesDidYouMean) {
+  EXPECT_EQ(LoadError(std::string(kMinimal) + "sonar: {max_rnge: 12}\n"),
+            "CONFIG: sonar.max_rnge: unknown key; did you mean 'max_range'? "
+            "(accepted: field_of_view_deg, min_range, max_range, "
+            "beam_thickness, thickness_samples, limit_incidence, "
+            "max_incidence_deg)");
+  EXPECT_TRUE(StartsWith(
+      LoadError("structure:\n  spacng: 1\n  parts:\n    - procedural: "
+                "sphere\n"),
+      "CONFIG: structure.spacng: unknown key; did you mean 'spacing'?"));
+  EXPECT_TRUE(StartsWith(
+      LoadError("structure:\n  parts:\n    - procedural: sphere\n"
+                "      radious: 3\n"),
+      "CONFIG: structure.parts[0].radious: unknown key; did you mean "
+      "'radius'?"));
+}
+
+TEST(ExperimentConfig, WrongTypeNamesTheKeyAndTheBadValue) {
+  EXPECT_EQ(LoadError("structure:\n  parts:\n    - procedural: sphere\n"
+                      "      radius: abc\n"),
+            "CONFIG: structure.parts[0].radius: expected a number, got 'abc'");
+  EXPECT_EQ(LoadError(std::string(kMinimal) + "seed: -1\n"),
+            "CONFIG: seed: expected a non-negative integer, got '-1'");
+  EXPECT_EQ(LoadError(std::string(kMinimal) + "start: {position: [1, 2]}\n"),
+            "CONFIG: start.position: expected a list of 3 numbers, got a "
+            "list of 2");
+}
+
+TEST(ExperimentConfig, OutOfRangeValueNamesTheAcceptedRange) {
+  EXPECT_EQ(
+      LoadError(std::string(kMinimal) + "sonar: {field_of_view_deg: 200}\n"),
+      "CONFIG: sonar.field_of_view_deg: 200 is out of range (accepted: "
+      "0 < field_of_view_deg < 180)");
+  EXPECT_EQ(LoadError("structure:\n  parts:\n    - procedural: sphere\n"
+                      "      segments: 2\n"),
+            "CONFIG: structure.parts[0].segments: 2 is out of range "
+            "(accepted: segments >= 3)");
+  EXPECT_EQ(LoadError(std::string(kMinimal) + "vehicle: {radius: 0}\n"),
+            "CONFIG: vehicle.radius: 0 is out of range (accepted: radius > 0)");
+}
+
+TEST(ExperimentConfig, UnknownSectionIsAnError) {
+  EXPECT_EQ(LoadError(std::string(kMinimal) + "planner: {k: 10}\n"),
+            "CONFIG: planner: unknown key (accepted: seed, structure, "
+            "vehicle, sonar, cspace, start)");
+  EXPECT_TRUE(StartsWith(LoadError(std::string(kMinimal) + "solver: {}\n"),
+                         "CONFIG: solver: unknown key"));
+  EXPECT_TRUE(StartsWith(LoadError(std::string(kMinimal) + "sonr: {}\n"),
+                         "CONFIG: sonr: unknown key; did you mean 'sonar'?"));
+}
+
+TEST(ExperimentConfig, MissingStructureIsAnError) {
+  EXPECT_EQ(LoadError("sonar: {max_range: 5}\n"),
+            "CONFIG: structure: missing required key");
+  EXPECT_EQ(LoadError("structure: {spacing: 1}\n"),
+            "CONFIG: structure.parts: missing required key");
+  EXPECT_EQ(LoadError("structure: {parts: []}\n"),
+            "CONFIG: structure.parts: expected at least one part");
+}
+
+TEST(ExperimentConfig, BothMeshAndProceduralIsAnError) {
+  EXPECT_EQ(LoadError("structure:\n  parts:\n    - procedural: sphere\n"
+                      "      mesh: x.stl\n"),
+            "CONFIG: structure.parts[0]: give exactly one of 'mesh' (a file) "
+            "or 'procedural' (sphere, cubes, tubes), not both");
+}
+
+TEST(ExperimentConfig, NeitherMeshNorProceduralIsAnError) {
+  EXPECT_EQ(LoadError("structure:\n  parts:\n    - name: hull\n"),
+            "CONFIG: structure.parts[0]: missing 'mesh' (a file) or "
+            "'procedural' (sphere, cubes, tubes): exactly one is needed");
+  EXPECT_EQ(LoadError("structure:\n  parts:\n    - radius: 3\n"),
+            "CONFIG: structure.parts[0]: missing 'mesh' (a file) or "
+            "'procedural' (sphere, cubes, tubes): exactly one is needed");
+  // A misspelt 'mesh' is reported as such.
+  EXPECT_TRUE(StartsWith(
+      LoadError("structure:\n  parts:\n    - mesh_file: hull.stl\n"),
+      "CONFIG: structure.parts[0].mesh_file: unknown key; did you mean "
+      "'mesh'?"));
+}
+
+TEST(ExperimentConfig, UnknownProceduralKindSuggestsOne) {
+  EXPECT_EQ(LoadError("structure:\n  parts:\n    - procedural: spheer\n"),
+            "CONFIG: structure.parts[0].procedural: unknown value 'spheer'; "
+            "did you mean 'sphere'? (accepted: sphere, cubes, tubes)");
+}
+
+TEST(ExperimentConfig, KeysOfOtherKindsAreUnknown) {
+  // A sphere has no count, and crop is for mesh parts only.
+  EXPECT_TRUE(
+      StartsWith(LoadError("structure:\n  parts:\n    - procedural: sphere\n"
+                           "      count: 3\n"),
+                 "CONFIG: structure.parts[0].count: unknown key"));
+  EXPECT_TRUE(
+      StartsWith(LoadError("structure:\n  parts:\n    - procedural: sphere\n"
+                           "      crop: {min: [0, 0, 0], max: [1, 1, 1]}\n"),
+                 "CONFIG: structure.parts[0].crop: unknown key"));
+}
+
+TEST(ExperimentConfig, OptionsIsValidFailureNamesTheFileAndSection) {
+  const std::string message = LoadError(
+      std::string(kMinimal) + "sonar: {min_range: 5, max_range: 3}\n");
+  EXPECT_TRUE(StartsWith(message, "CONFIG: sonar: ")) << message;
+}
+
+TEST(ExperimentConfig, CropAndBoxesNeedMinBelowMax) {
+  EXPECT_EQ(LoadError("structure:\n  parts:\n    - mesh: x.stl\n"
+                      "      crop: {min: [0, 0, 0], max: [1, -1, 1]}\n"),
+            "CONFIG: structure.parts[0].crop: min (0, 0, 0) exceeds max (1, "
+            "-1, 1) on an axis (accepted: min <= max)");
+  EXPECT_EQ(LoadError("structure:\n  parts:\n    - mesh: x.stl\n"
+                      "      crop: {min: [0, 0, 0]}\n"),
+            "CONFIG: structure.parts[0].crop.max: missing required key");
+}
+
+TEST(ExperimentConfig, StartOutsideTheCspaceBoxIsAnError) {
+  const std::string message =
+      LoadError(std::string(kMinimal) +
+                "cspace: {min: [-10, -10, -10], max: [10, 10, 10]}\n"
+                "start: {position: [0, 0, 20]}\n");
+  EXPECT_TRUE(StartsWith(message, "CONFIG: start: the start configuration"))
+      << message;
+  EXPECT_TRUE(Contains(message, "outside the cspace box")) << message;
+}
+
+TEST(ExperimentConfig, NoInspectedPartIsAnError) {
+  EXPECT_EQ(LoadError("structure:\n  parts:\n    - procedural: sphere\n"
+                      "      role: obstacle\n"),
+            "CONFIG: structure.parts: no part has role inspect (at least one "
+            "part must be inspected)");
+}
+
+TEST(ExperimentConfig, MeshPathsResolveAgainstTheConfigFolder) {
+  TempDir dir;
+  const ExperimentConfig config = LoadExperimentConfig(
+      dir.Write("a/b/config.yaml",
+                "structure:\n  parts:\n    - mesh: ../m/hull.STL\n"
+                "    - mesh: /abs/prop.obj\n    - mesh: same.ply\n"));
+  EXPECT_EQ(config.parts[0].mesh_path,
+            (dir.path() / "a" / "m" / "hull.STL").string());
+  EXPECT_EQ(config.parts[1].mesh_path, "/abs/prop.obj");
+  EXPECT_EQ(config.parts[2].mesh_path,
+            (dir.path() / "a" / "b" / "same.ply").string());
+  EXPECT_EQ(config.parts[0].name, "hull");
+  EXPECT_EQ(config.parts[1].name, "prop");
+  EXPECT_EQ(config.parts[2].name, "same");
+}
+
+TEST(ExperimentConfig, DefaultNamesAreMadeUniqueAndExplicitOnesMustBe) {
+  TempDir dir;
+  const ExperimentConfig config = LoadExperimentConfig(
+      dir.Write("config.yaml",
+                "structure:\n  parts:\n    - procedural: sphere\n"
+                "    - procedural: sphere\n    - {procedural: sphere, name: "
+                "sphere_2}\n"));
+  EXPECT_EQ(config.parts[0].name, "sphere");
+  EXPECT_EQ(config.parts[1].name, "sphere_3");
+  EXPECT_EQ(config.parts[2].name, "sphere_2");
+  EXPECT_EQ(LoadError("structure:\n  parts:\n"
+                      "    - {procedural: sphere, name: a}\n"
+                      "    - {procedural: sphere, name: a}\n"),
+            "CONFIG: structure.parts[1].name: duplicate part name 'a' (part "
+            "names must be unique)");
+}
+
+TEST(ExperimentConfig, OverridesApplyBeforeValidation) {
+  TempDir dir;
+  const ExperimentConfig config =
+      LoadWith(dir, "sonar: {max_range: 12}\n",
+               {"sonar.max_range=20", "structure.parts[0].radius=3",
+                "vehicle.radius=0.5", "cspace.min=[-9, -9, -9]",
+                "cspace.max=[9, 9, 9]"});
+  EXPECT_EQ(config.sonar.max_range, 20.0);
+  EXPECT_EQ(config.parts[0].sphere.radius, 3.0);
+  EXPECT_EQ(config.vehicle.radius, 0.5);
+  ASSERT_TRUE(config.cspace.has_value());
+  EXPECT_EQ(config.cspace->box.max, Vec3(9, 9, 9));
+}
+
+TEST(ExperimentConfig, OverridesAreValidatedLikeTheFile) {
+  EXPECT_EQ(LoadError(kMinimal, {"sonar.max_range=abc"}),
+            "CONFIG: sonar.max_range: expected a number, got 'abc' [from "
+            "override 'sonar.max_range=abc']");
+  EXPECT_TRUE(StartsWith(LoadError(kMinimal, {"sonar.max_rnge=3"}),
+                         "CONFIG: sonar.max_rnge: unknown key; did you mean "
+                         "'max_range'?"));
+  EXPECT_TRUE(StartsWith(LoadError(kMinimal, {"planner.k=10"}),
+                         "CONFIG: planner: unknown key"));
+  EXPECT_EQ(LoadError(kMinimal, {"structure.parts[2].radius=1"}),
+            "CONFIG: structure.parts: bad override "
+            "'structure.parts[2].radius=1': index 2 is out of range (the "
+            "list has 1 items)");
+}
+
+TEST(ExperimentConfig, MissingConfigFileIsAnInputError) {
+  EXPECT_EQ(ErrorOf([] { LoadExperimentConfig("/nonexistent/c.yaml"); }),
+            "/nonexistent/c.yaml: cannot read the config file: no such file");
+}
+
+TEST(ExperimentConfig, RepositoryConfigsLoad) {
+  for (const char* name : {"sphere", "cubes", "tubes", "stern_section"}) {
+    SCOPED_TRACE(name);
+    const ExperimentConfig config = LoadExperimentConfig(
+        std::string(COVERWALK_SOURCE_DIR) + "/configs/" + name + ".yaml");
+    EXPECT_FALSE(config.parts.empty());
+  }
+}
+
+TEST(MeshFileExperimentConfig, IsOneInspectedPartWithDefaults) {
+  const ExperimentConfig config = MeshFileExperimentConfig("meshes/hull.stl");
+  ASSERT_EQ(config.parts.size(), 1u);
+  EXPECT_EQ(config.parts[0].name, "hull");
+  EXPECT_EQ(config.parts[0].role, PartRole::kInspect);
+  EXPECT_EQ(config.parts[0].mesh_path, "meshes/hull.stl");
+  EXPECT_EQ(config.structure.spacing, StructureOptions().spacing);
+}
+
+// BuildScene needs the core library.
+
+TEST(BuildScene, MissingMeshFileNamesTheConfigKeyAndResolvedPath) {
+  TempDir dir;
+  const std::string path = dir.Write(
+      "configs/c.yaml", "structure:\n  parts:\n    - mesh: ../no/such.stl\n");
+  const ExperimentConfig config = LoadExperimentConfig(path);
+  const std::string message = ErrorOf([&] { BuildScene(config); });
+  EXPECT_TRUE(StartsWith(message, path + ": structure.parts[0].mesh: "))
+      << message;
+  EXPECT_TRUE(Contains(message, (dir.path() / "no" / "such.stl").string()))
+      << message;
+}
+
+TEST(BuildScene, PaperSphereAtSpacingZeroHas482NodesOn960Triangles) {
+  ExperimentConfig config = LoadExperimentConfig(
+      std::string(COVERWALK_SOURCE_DIR) + "/configs/sphere.yaml",
+      {"structure.spacing=0"});
+  const BuiltScene built = BuildScene(config);
+  ASSERT_EQ(built.parts.size(), 1u);
+  EXPECT_EQ(built.scene->mesh().num_triangles(), 960);
+  EXPECT_EQ(built.structure.size(), 482);
+  EXPECT_TRUE(built.parts[0].topology.closed());
+  EXPECT_TRUE(built.parts[0].warnings.empty());
+}
+
+TEST(BuildScene, ObstaclePartsCarryNoNodes) {
+  TempDir dir;
+  const ExperimentConfig config = LoadExperimentConfig(dir.Write(
+      "c.yaml",
+      "structure:\n  spacing: 0\n  parts:\n"
+      "    - procedural: sphere\n"
+      "    - {procedural: sphere, role: obstacle, translate: [20, 0, 0]}\n"));
+  const BuiltScene built = BuildScene(config);
+  EXPECT_EQ(built.scene->mesh().num_triangles(), 2 * 960);
+  EXPECT_EQ(built.structure.size(), 482);
+  // The obstacle sphere was moved by its transform.
+  EXPECT_NEAR(built.parts[1].topology.bounds.Center().x(), 20.0, 1e-9);
+}
+
+}  // namespace
+}  // namespace coverwalk
