@@ -1,0 +1,115 @@
+// The roadmap as the postman solvers see it: graph nodes (configurations),
+// directed arcs with cost and yaw, and what each arc observes.
+//
+// Arc a = tail -> head costs |p_head - p_tail| (metres) and is travelled at
+// yaw `yaw` (DESIGN.md: turn and pitch at the tail, then translate). Its
+// observed structure nodes are
+//   observation_ids[observation_offsets[a] .. observation_offsets[a + 1])
+// sorted ascending, each in [0, num_targets). The two arcs of one roadmap
+// edge are separate arcs with their own sets.
+//
+// Invariants (checked by Validate, and by Load after reading a file):
+//   - nodes: finite positions and pitch; at most INT32_MAX nodes and arcs;
+//   - arcs: tail and head in [0, num_nodes); cost finite and >= 0; yaw
+//     finite. Validate does not require cost == |p_head - p_tail|, so graphs
+//     with given costs (e.g. rural postman benchmark instances) are valid;
+//     AddArc always computes the Euclidean length;
+//   - observation_offsets: size num_arcs + 1, starts at 0, non-decreasing,
+//     ends at observation_ids.size();
+//   - each arc's set strictly ascending (no duplicates), ids in
+//     [0, num_targets); num_targets >= 0;
+//   - depot in [0, num_nodes) (so a graph without nodes is not valid);
+//   - unobservable: node in [0, num_targets), finite position;
+//   - metadata: non-empty, unique keys.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/vehicle_model.h"
+
+namespace coverwalk {
+
+struct GraphArc {
+  int32_t tail = -1;
+  int32_t head = -1;
+  double cost = 0.0;  // m
+  double yaw = 0.0;   // rad
+};
+
+// A structure node that no budgeted search could observe.
+struct UnobservableNode {
+  int32_t node = -1;
+  Vec3 position = Vec3::Zero();
+  std::string
+      reason;  // e.g. "always occluded", "no collision-free pose in range"
+};
+
+// Free-form provenance stored with the graph (e.g. "seed" -> "7",
+// "config" -> "configs/sphere.yaml"). Kept in insertion order, so the same
+// graph always gives the same bytes.
+struct GraphMetadataEntry {
+  std::string key;
+  std::string value;
+};
+
+class CoverageGraph {
+ public:
+  std::vector<Configuration> nodes;
+  std::vector<GraphArc> arcs;
+  std::vector<int64_t> observation_offsets = {0};  // size arcs + 1
+  std::vector<int32_t> observation_ids;
+  int32_t depot = 0;        // graph node of the start configuration q0
+  int32_t num_targets = 0;  // structure nodes (observable or not)
+  std::vector<UnobservableNode> unobservable;
+  std::vector<GraphMetadataEntry> metadata;
+
+  int32_t num_nodes() const { return static_cast<int32_t>(nodes.size()); }
+  int32_t num_arcs() const { return static_cast<int32_t>(arcs.size()); }
+
+  int32_t AddNode(const Configuration& q);
+  // Appends an arc; `observed` must be strictly ascending and in
+  // [0, num_targets) (set num_targets first), tail and head existing nodes,
+  // yaw finite: violations are programmer errors (CW_CHECK aborts). Cost is
+  // the Euclidean length of the move. Returns the arc index.
+  int32_t AddArc(int32_t tail, int32_t head, double yaw,
+                 std::span<const int32_t> observed);
+  std::span<const int32_t> Observations(int32_t arc) const;
+
+  // Structure nodes observed by at least one arc.
+  int32_t CountObservedTargets() const;
+  // Throws InputError (prefixed by `context`) when any invariant above is
+  // broken: sizes, index ranges, sorted sets, finite non-negative costs, a
+  // valid depot. The message names the first broken invariant, the arc or
+  // node index and the offending value.
+  void Validate(const std::string& context) const;
+
+  // Sets `key` to `value`, replacing an existing entry in place.
+  void SetMetadata(const std::string& key, const std::string& value);
+  // The value stored under `key`, or nullptr.
+  const std::string* FindMetadata(const std::string& key) const;
+};
+
+// File format "cwg", version 1 (little-endian binary, full layout in
+// coverage_graph.cc):
+//   "CWGRAPH\0", uint32 version, uint64 file size in bytes, then sections
+//   with explicit uint64 counts: nodes (x y z pitch float64), arcs (tail head
+//   int32, cost yaw float64), observation offsets (int64), observation ids
+//   (int32), depot and num_targets (int32), unobservable nodes (int32 node,
+//   x y z float64, uint32 length + reason bytes), metadata (uint32 length +
+//   key bytes, uint32 length + value bytes), and a trailing uint64 FNV-1a
+//   checksum over every preceding byte.
+// Save validates the graph first (InputError if invalid), writes
+// `path + ".tmp.<pid>"` and renames it over `path`, so readers see the old
+// file or the new one, never a part; the same graph gives byte-identical
+// files. Load throws InputError naming the file for a missing, truncated,
+// corrupt, foreign or newer-version file, and for a graph that fails
+// Validate. Two saves to the same path from one process at the same time
+// are not supported (they share the temporary name). The file is not
+// fsync'ed: the rename is atomic for readers, not durable against power loss.
+void SaveCoverageGraph(const CoverageGraph& graph, const std::string& path);
+CoverageGraph LoadCoverageGraph(const std::string& path);
+
+}  // namespace coverwalk
