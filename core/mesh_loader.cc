@@ -358,17 +358,7 @@ LoadedMesh LoadMesh(const std::string& path, const MeshLoadOptions& options) {
                      " m^2)");
   }
   loaded.topology = ComputeTopology(loaded.mesh);
-  if (loaded.topology.boundary_edges > 0) {
-    loaded.warnings.push_back(
-        "open mesh: " + std::to_string(loaded.topology.boundary_edges) +
-        " boundary edges");
-  }
-  if (loaded.topology.non_manifold_edges > 0) {
-    loaded.warnings.push_back(
-        "non-manifold mesh: " +
-        std::to_string(loaded.topology.non_manifold_edges) +
-        " edges shared by 3 or more triangles");
-  }
+  loaded.warnings = TopologyWarnings(loaded.topology);
   return loaded;
 }
 

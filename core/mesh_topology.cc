@@ -112,4 +112,18 @@ std::string MeshTopologyReport::OneLine() const {
   return buffer;
 }
 
+std::vector<std::string> TopologyWarnings(const MeshTopologyReport& topology) {
+  std::vector<std::string> warnings;
+  if (topology.boundary_edges > 0) {
+    warnings.push_back("open mesh: " + std::to_string(topology.boundary_edges) +
+                       " boundary edges");
+  }
+  if (topology.non_manifold_edges > 0) {
+    warnings.push_back("non-manifold mesh: " +
+                       std::to_string(topology.non_manifold_edges) +
+                       " edges shared by 3 or more triangles");
+  }
+  return warnings;
+}
+
 }  // namespace coverwalk

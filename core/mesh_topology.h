@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/triangle_mesh.h"
 
@@ -29,5 +30,10 @@ struct MeshTopologyReport {
 };
 
 MeshTopologyReport ComputeTopology(const TriangleMesh& mesh);
+
+// The warnings a user should see about a mesh's topology: "open mesh: N
+// boundary edges" and "non-manifold mesh: N edges shared by 3 or more
+// triangles" (none for a closed mesh). An open mesh is not an error.
+std::vector<std::string> TopologyWarnings(const MeshTopologyReport& topology);
 
 }  // namespace coverwalk

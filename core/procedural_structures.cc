@@ -218,6 +218,27 @@ bool UvSphereOptions::IsValid(std::string* error) const {
   return true;
 }
 
+TriangleMesh MakeBox(const Aabb& box) {
+  if (box.IsEmpty() || !(box.Size().array() > 0.0).all() ||
+      !box.min.allFinite() || !box.max.allFinite()) {
+    throw InputError("box: min must be below max on every axis");
+  }
+  TriangleMesh mesh;
+  const Vec3 size = box.Size();
+  for (int i = 0; i < 8; ++i) {
+    mesh.vertices.push_back(
+        box.min + Vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1).cwiseProduct(size));
+  }
+  // Quads wound outwards: -z, +z, -y, +y, -x, +x.
+  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
+                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
+  for (const auto& q : quads) {
+    mesh.triangles.push_back({q[0], q[1], q[2]});
+    mesh.triangles.push_back({q[0], q[2], q[3]});
+  }
+  return mesh;
+}
+
 TriangleMesh MakeUvSphere(const UvSphereOptions& options) {
   std::string error;
   if (!options.IsValid(&error)) throw InputError(error);

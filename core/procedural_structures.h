@@ -29,6 +29,11 @@ struct UvSphereOptions {
 };
 TriangleMesh MakeUvSphere(const UvSphereOptions& options);
 
+// The closed axis-aligned box `box`: 8 vertices, 12 triangles wound
+// outwards, each face split along the diagonal from its corner with the
+// smallest coordinates. Throws InputError for an empty or flat box.
+TriangleMesh MakeBox(const Aabb& box);
+
 // Randomly placed, axis-aligned cubes that neither touch nor overlap. Each
 // face has its four corners and its centre: 5 nodes and 4 triangles a face,
 // 14 vertices and 24 triangles a cube (corners shared between faces).

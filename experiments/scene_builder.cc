@@ -65,17 +65,7 @@ LoadedMesh BuildProceduralPart(const ExperimentConfig& config,
   loaded.mesh = CleanMesh(mesh, part.load.cleaning, &loaded.cleaning);
   loaded.topology = ComputeTopology(loaded.mesh);
   loaded.welded_topology = loaded.topology;
-  if (loaded.topology.boundary_edges > 0) {
-    loaded.warnings.push_back(
-        "open mesh: " + std::to_string(loaded.topology.boundary_edges) +
-        " boundary edges");
-  }
-  if (loaded.topology.non_manifold_edges > 0) {
-    loaded.warnings.push_back(
-        "non-manifold mesh: " +
-        std::to_string(loaded.topology.non_manifold_edges) +
-        " edges shared by three or more triangles");
-  }
+  loaded.warnings = TopologyWarnings(loaded.topology);
   return loaded;
 }
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/procedural_structures.h"
 #include "core/triangle_mesh.h"
 
 namespace coverwalk {
@@ -26,55 +27,16 @@ TriangleMesh Plate(double size, double z) {
   return mesh;
 }
 
-// Closed axis-aligned cube [lo, lo + side]^3, 8 vertices, 12 triangles wound
-// outwards. Every face is split along the diagonal from its corner with the
-// smallest coordinates, so each face has a shared edge inside it too.
+// Closed axis-aligned cube [lo, lo + side]^3 (MakeBox: 12 triangles
+// wound outwards, faces split from their lowest corner).
 TriangleMesh Cube(const Vec3& lo, double side) {
-  TriangleMesh mesh;
-  for (int i = 0; i < 8; ++i) {
-    mesh.vertices.push_back(lo +
-                            side * Vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
-  }
-  // Quads wound outwards: -z, +z, -y, +y, -x, +x.
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    mesh.triangles.push_back({q[0], q[1], q[2]});
-    mesh.triangles.push_back({q[0], q[2], q[3]});
-  }
-  return mesh;
+  return MakeBox(Aabb(lo, lo + Vec3::Constant(side)));
 }
 
-// UV sphere: `segments` around, `rings` latitude rings plus the two poles.
-// 24 x 20 gives the paper's 482 vertices and 960 triangles.
-TriangleMesh UvSphere(double radius, int segments = 24, int rings = 20) {
-  TriangleMesh mesh;
-  mesh.vertices.push_back(Vec3(0, 0, radius));
-  for (int r = 1; r <= rings; ++r) {
-    const double polar = kPi * r / (rings + 1);
-    for (int s = 0; s < segments; ++s) {
-      const double az = 2.0 * kPi * s / segments;
-      mesh.vertices.push_back(radius * Vec3(std::sin(polar) * std::cos(az),
-                                            std::sin(polar) * std::sin(az),
-                                            std::cos(polar)));
-    }
-  }
-  mesh.vertices.push_back(Vec3(0, 0, -radius));
-  const int south = static_cast<int>(mesh.vertices.size()) - 1;
-  auto ring = [&](int r, int s) {
-    return 1 + (r - 1) * segments + (s % segments);
-  };
-  for (int s = 0; s < segments; ++s) {
-    mesh.triangles.push_back({0, ring(1, s), ring(1, s + 1)});
-    for (int r = 1; r < rings; ++r) {
-      mesh.triangles.push_back(
-          {ring(r, s), ring(r + 1, s), ring(r + 1, s + 1)});
-      mesh.triangles.push_back(
-          {ring(r, s), ring(r + 1, s + 1), ring(r, s + 1)});
-    }
-    mesh.triangles.push_back({ring(rings, s), south, ring(rings, s + 1)});
-  }
-  return mesh;
+TriangleMesh UvSphere(double radius) {
+  UvSphereOptions options;
+  options.radius = radius;
+  return MakeUvSphere(options);
 }
 
 TEST(RayCaster, EndToleranceIsOneMillimetreOrOneTenThousandthOfTheDistance) {

@@ -7,25 +7,16 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/procedural_structures.h"
 #include "core/triangle_mesh.h"
 
 namespace coverwalk {
 namespace {
 
-// Closed axis-aligned cube [lo, lo + side]^3, 12 triangles wound outwards.
+// Closed axis-aligned cube [lo, lo + side]^3 (MakeBox: 12 triangles
+// wound outwards, faces split from their lowest corner).
 TriangleMesh Cube(const Vec3& lo, double side) {
-  TriangleMesh mesh;
-  for (int i = 0; i < 8; ++i) {
-    mesh.vertices.push_back(lo +
-                            side * Vec3(i & 1, (i >> 1) & 1, (i >> 2) & 1));
-  }
-  const int quads[6][4] = {{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4},
-                           {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}};
-  for (const auto& q : quads) {
-    mesh.triangles.push_back({q[0], q[1], q[2]});
-    mesh.triangles.push_back({q[0], q[2], q[3]});
-  }
-  return mesh;
+  return MakeBox(Aabb(lo, lo + Vec3::Constant(side)));
 }
 
 // Square plate x = `x`, |y|, |z| <= size / 2 around (x, cy, cz).
