@@ -1,0 +1,39 @@
+#!/usr/bin/env bash
+# Installs, with apt-get, exactly the Debian 12 packages coverwalk needs to
+# build, test and benchmark. Safe to run twice. Run as root (or with sudo).
+set -euo pipefail
+
+packages=(
+  # toolchain
+  g++ cmake ninja-build pkg-config
+  # the design card's dependencies
+  libceres-dev coinor-libipopt-dev libsuitesparse-dev libeigen3-dev
+  libembree-dev libfcl-dev libassimp-dev libgtest-dev
+  # helpers (see third_party_notes/)
+  coinor-libclp-dev coinor-libcbc-dev libyaml-cpp-dev libcli11-dev
+  libnanoflann-dev libboost-graph-dev libbenchmark-dev
+)
+
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null 2>&1; then SUDO=sudo; else
+    echo "error: run as root (apt-get needs it), e.g. sudo bash $0" >&2
+    exit 1
+  fi
+else
+  SUDO=
+fi
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" \
+    || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_deps: all ${#packages[@]} packages already installed"
+  exit 0
+fi
+echo "install_deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+echo "install_deps: done"
