@@ -16,6 +16,21 @@ namespace {
 // within that distance of its edges, which the edge nodes already cover.
 constexpr double kDegenerateHeightRatio = 1e-9;
 
+// The barycentric grid is kept for a triangle while its interior count
+// (n - 1)(n - 2) / 2 is at most this many nodes per spacing^2 of area;
+// beyond that (long or thin triangles) the lattice of side `spacing` is used.
+constexpr double kGridNodesPerSpacingSquared = 2.0;
+
+// Row separation of the triangular lattice, in units of its side.
+constexpr double kLatticeRowStep = 0.86602540378443864676;  // sqrt(3) / 2
+// Covering radius of the triangular lattice, in units of its side.
+constexpr double kLatticeCoveringRadius = 0.57735026918962576451;  // 1/sqrt(3)
+// Relative slack (in units of the spacing) when deciding whether a lattice
+// point lies in the region where interior nodes are placed: a point at most
+// this far outside is still taken, which can only add nodes, never lose one
+// the covering argument needs, and keeps every taken point strictly inside.
+constexpr double kLatticeSlack = 1e-9;
+
 // A summed (area-weighted) normal shorter than this fraction of the sum of the
 // contributions' lengths has cancelled out (e.g. a vertex of a two-sided thin
 // plate); the node then takes the normal of one incident triangle.
@@ -63,6 +78,68 @@ void CheckNodeCount(int64_t count, double spacing) {
         << " structure nodes (more than " << std::numeric_limits<int32_t>::max()
         << "); use a larger spacing";
     throw InputError(msg.str());
+  }
+}
+
+// Interior-node layout of one triangle.
+enum class InteriorKind : uint8_t {
+  kNone,     // no interior nodes
+  kGrid,     // barycentric grid (i/n, j/n), i, j >= 1, i + j <= n - 1
+  kLattice,  // triangular lattice of side `spacing`, rows along longest edge
+};
+
+// The triangle in the plane of its longest edge: corner a at the origin,
+// corner b at (length, 0), apex c at (apex_x, height), height > 0. The
+// lattice points kept are those at distance >= depth from all three edge
+// lines (a triangle homothetic to this one, about its incentre).
+struct LatticeFrame {
+  int a = 0, b = 1, c = 2;  // local corners: longest edge (a, b), apex c
+  double length = 0.0;      // |p_b - p_a|
+  double apex_x = 0.0;      // (p_c - p_a) . (p_b - p_a) / length
+  double height = 0.0;      // distance of p_c from the line (a, b)
+  double length_ac = 0.0;   // |p_c - p_a|
+  double length_bc = 0.0;   // |p_c - p_b|
+  double depth = 0.0;       // d = w - spacing / sqrt(3) > 0
+  double x0 = 0.0;          // lattice x offset (row 0 centred on its chord)
+};
+
+// Left and right ends of the chord at height y of the region at distance >=
+// depth from the edge lines (a, c) and (b, c).
+double ChordLeft(const LatticeFrame& f, double y) {
+  return (f.depth * f.length_ac + f.apex_x * y) / f.height;
+}
+double ChordRight(const LatticeFrame& f, double y) {
+  return f.length -
+         (f.depth * f.length_bc + (f.length - f.apex_x) * y) / f.height;
+}
+
+// Height of lattice row r >= 0: depth + (r + 1) sqrt(3)/2 spacing. (A row at
+// depth exactly d is never needed: see the header.)
+double RowHeight(const LatticeFrame& f, double spacing, int64_t r) {
+  return f.depth + static_cast<double>(r + 1) * kLatticeRowStep * spacing;
+}
+
+// Calls row(y, x_first, count) for each lattice row r = 0, 1, ... (height
+// RowHeight) that holds lattice points of the region: the points are
+// x_first + m * spacing, m = 0..count-1. Odd rows are shifted by spacing / 2.
+// Stops early when row returns false.
+template <typename RowFn>
+void ForEachLatticeRow(const LatticeFrame& f, double spacing, RowFn&& row) {
+  const double slack = kLatticeSlack * spacing;
+  for (int64_t r = 0;; ++r) {
+    const double y = RowHeight(f, spacing, r);
+    const double left = ChordLeft(f, y);
+    const double right = ChordRight(f, y);
+    // The chord shrinks as y grows: past the apex of the region, stop.
+    if (left > right + 2.0 * slack) return;
+    const double shift = (r % 2 == 1) ? 0.5 * spacing : 0.0;
+    const double first = std::ceil((left - slack - f.x0 - shift) / spacing);
+    const double last = std::floor((right + slack - f.x0 - shift) / spacing);
+    if (last < first) continue;
+    if (!row(y, f.x0 + shift + first * spacing,
+             static_cast<int64_t>(last - first) + 1)) {
+      return;
+    }
   }
 }
 
@@ -218,30 +295,98 @@ Structure BuildStructure(const TriangleMesh& mesh,
   records.clear();
   records.shrink_to_fit();
 
-  // ---- Interior grids: n = max edge count, points with i, j, k >= 1. ----
+  // ---- Interior nodes: the barycentric grid or the lattice (header). ----
   std::vector<int64_t> interior_first(num_triangles, 0);
-  std::vector<int32_t> interior_n(num_triangles, 0);  // 0: no interior nodes
+  std::vector<int64_t> interior_count(num_triangles, 0);
+  std::vector<InteriorKind> interior_kind(num_triangles, InteriorKind::kNone);
+  std::vector<int32_t> interior_n(num_triangles, 0);  // kGrid: its n
+  std::vector<LatticeFrame> lattice_frames;           // kLattice triangles
+  std::vector<int32_t> lattice_frame_of(num_triangles, kNone);
   for (int32_t t = 0; t < num_triangles; ++t) {
     if (!inspected(t)) continue;
     int64_t n = 1;
     double longest = 0.0;
+    double largest_step = 0.0;  // h: largest edge-node step of t
     for (int k = 0; k < 3; ++k) {
       const int32_t e = triangle_edge[3 * static_cast<size_t>(t) + k];
       if (e == kNone) continue;
+      const double length =
+          (mesh.vertices[edges[e].hi] - mesh.vertices[edges[e].lo]).norm();
       n = std::max(n, edges[e].segments);
-      longest = std::max(
-          longest,
-          (mesh.vertices[edges[e].hi] - mesh.vertices[edges[e].lo]).norm());
+      longest = std::max(longest, length);
+      largest_step = std::max(largest_step,
+                              length / static_cast<double>(edges[e].segments));
     }
+    // n < 3: every edge is at most 2 spacing long, so the inradius is at
+    // most spacing / sqrt(3) < w and the edge nodes cover t (header).
     if (n < 3) continue;
     // Smallest height = 2 area / longest edge.
     const double twice_area = triangle_cross[t].norm();
     if (!(twice_area > kDegenerateHeightRatio * longest * longest)) continue;
     // n - 1 <= node_count (the edge nodes of the longest edge) <= int32 max,
-    // so the interior count below fits int64.
-    interior_n[t] = static_cast<int32_t>(n);
+    // so the grid count below fits int64.
+    const int64_t grid_count = (n - 1) * (n - 2) / 2;
     interior_first[t] = node_count;
-    node_count += (n - 1) * (n - 2) / 2;
+    auto use_grid = [&] {
+      interior_kind[t] = InteriorKind::kGrid;
+      interior_n[t] = static_cast<int32_t>(n);
+      interior_count[t] = grid_count;
+      node_count += grid_count;
+      CheckNodeCount(node_count, spacing);
+    };
+    if (static_cast<double>(grid_count) <=
+        kGridNodesPerSpacingSquared * 0.5 * twice_area / (spacing * spacing)) {
+      use_grid();
+      continue;
+    }
+    // Lattice. w: edge nodes cover the band of width w along the edges.
+    LatticeFrame f;
+    double best = -1.0;
+    for (int k = 0; k < 3; ++k) {
+      const double length =
+          (mesh.Corner(t, (k + 1) % 3) - mesh.Corner(t, k)).norm();
+      if (length > best) {
+        best = length;
+        f.a = k;
+        f.b = (k + 1) % 3;
+        f.c = (k + 2) % 3;
+      }
+    }
+    const Vec3& pa = mesh.Corner(t, f.a);
+    const Vec3& pb = mesh.Corner(t, f.b);
+    const Vec3& pc = mesh.Corner(t, f.c);
+    f.length = (pb - pa).norm();
+    f.apex_x = (pc - pa).dot(pb - pa) / f.length;
+    f.height = twice_area / f.length;
+    f.length_ac = (pc - pa).norm();
+    f.length_bc = (pc - pb).norm();
+    const double w =
+        std::sqrt(spacing * spacing - 0.25 * largest_step * largest_step);
+    f.depth = w - kLatticeCoveringRadius * spacing;
+    CW_CHECK(f.depth > 0.0, "structure lattice depth must be positive");
+    // The region is empty when the inradius 2 area / perimeter <= depth.
+    const double inradius = twice_area / (f.length + f.length_ac + f.length_bc);
+    if (!(inradius > f.depth)) continue;  // the edge nodes cover t
+    const double left0 = ChordLeft(f, RowHeight(f, spacing, 0));
+    const double right0 = ChordRight(f, RowHeight(f, spacing, 0));
+    const double span0 = std::max(0.0, right0 - left0);
+    f.x0 = 0.5 * (left0 + right0) - 0.5 * spacing * std::floor(span0 / spacing);
+    int64_t count = 0;
+    ForEachLatticeRow(f, spacing, [&](double, double, int64_t row_count) {
+      count += row_count;
+      // Stop counting once the ids would overflow (checked below).
+      return node_count + count <= std::numeric_limits<int32_t>::max();
+    });
+    if (count == 0) continue;
+    if (count >= grid_count) {  // never more nodes than the grid
+      use_grid();
+      continue;
+    }
+    interior_kind[t] = InteriorKind::kLattice;
+    interior_count[t] = count;
+    lattice_frame_of[t] = static_cast<int32_t>(lattice_frames.size());
+    lattice_frames.push_back(f);
+    node_count += count;
     CheckNodeCount(node_count, spacing);
   }
 
@@ -271,24 +416,47 @@ Structure BuildStructure(const TriangleMesh& mesh,
     }
   }
   for (int32_t t = 0; t < num_triangles; ++t) {
-    const int32_t n = interior_n[t];
-    if (n == 0) continue;
-    const Vec3& p0 = mesh.Corner(t, 0);
-    const Vec3& p1 = mesh.Corner(t, 1);
-    const Vec3& p2 = mesh.Corner(t, 2);
+    if (interior_kind[t] == InteriorKind::kNone) continue;
     const Vec3 normal = unit_or_zero(t);
-    const double inv = 1.0 / n;
     int64_t id = interior_first[t];
-    for (int32_t i = 1; i <= n - 2; ++i) {
-      for (int32_t j = 1; i + j <= n - 1; ++j) {
-        const double wi = i * inv;
-        const double wj = j * inv;
-        StructureNode& node = structure.nodes[id++];
-        node.position = (1.0 - wi - wj) * p0 + wi * p1 + wj * p2;
-        node.normal = normal;
-        node.triangle = t;
+    auto emit = [&](const Vec3& position) {
+      StructureNode& node = structure.nodes[id++];
+      node.position = position;
+      node.normal = normal;
+      node.triangle = t;
+    };
+    if (interior_kind[t] == InteriorKind::kGrid) {
+      const int32_t n = interior_n[t];
+      const Vec3& p0 = mesh.Corner(t, 0);
+      const Vec3& p1 = mesh.Corner(t, 1);
+      const Vec3& p2 = mesh.Corner(t, 2);
+      const double inv = 1.0 / n;
+      for (int32_t i = 1; i <= n - 2; ++i) {
+        for (int32_t j = 1; i + j <= n - 1; ++j) {
+          const double wi = i * inv;
+          const double wj = j * inv;
+          emit((1.0 - wi - wj) * p0 + wi * p1 + wj * p2);
+        }
       }
+    } else {
+      const LatticeFrame& f = lattice_frames[lattice_frame_of[t]];
+      const Vec3& pa = mesh.Corner(t, f.a);
+      const Vec3& pb = mesh.Corner(t, f.b);
+      const Vec3& pc = mesh.Corner(t, f.c);
+      ForEachLatticeRow(
+          f, spacing, [&](double y, double x_first, int64_t row_count) {
+            // Barycentric weights of (x, y): apex y / height, b from x.
+            const double wc = y / f.height;
+            for (int64_t m = 0; m < row_count; ++m) {
+              const double x = x_first + static_cast<double>(m) * spacing;
+              const double wb = (x - wc * f.apex_x) / f.length;
+              emit((1.0 - wb - wc) * pa + wb * pb + wc * pc);
+            }
+            return true;
+          });
     }
+    CW_CHECK(id == interior_first[t] + interior_count[t],
+             "structure interior count mismatch");
   }
 
   // ---- CSR: vertices (corner order), edges (edge order), interior. ----
@@ -319,8 +487,7 @@ Structure BuildStructure(const TriangleMesh& mesh,
     const int count = distinct_edges(t, tri_edges);
     for (int m = 0; m < count; ++m)
       csr_size += edges[tri_edges[m]].segments - 1;
-    const int64_t n = interior_n[t];
-    if (n > 0) csr_size += (n - 1) * (n - 2) / 2;
+    csr_size += interior_count[t];
     CW_CHECK(csr_size <= std::numeric_limits<int32_t>::max(),
              "structure CSR exceeds int32 ids");
   }
@@ -344,12 +511,9 @@ Structure BuildStructure(const TriangleMesh& mesh,
         *out++ = static_cast<int32_t>(e.first_node + k);
       }
     }
-    const int64_t n = interior_n[t];
-    if (n > 0) {
-      const int64_t first = interior_first[t];
-      for (int64_t k = 0; k < (n - 1) * (n - 2) / 2; ++k) {
-        *out++ = static_cast<int32_t>(first + k);
-      }
+    const int64_t first = interior_first[t];
+    for (int64_t k = 0; k < interior_count[t]; ++k) {
+      *out++ = static_cast<int32_t>(first + k);
     }
   }
   CW_CHECK(out == structure.triangle_node_ids.data() + csr_size,

@@ -1,10 +1,12 @@
-// BuildStructure: node placement, coverage within `spacing`, sharing along
-// edges, normals, source triangles, the CSR lists and input errors.
+// BuildStructure: node placement (grid and lattice interiors), coverage
+// within `spacing`, counts that scale with area, sharing along edges,
+// normals, source triangles, the CSR lists and input errors.
 #include "core/structure.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -17,10 +19,8 @@
 #include <vector>
 
 #include "core/errors.h"
-#include "core/procedural_structures.h"
 #include "core/mesh_loader.h"
-#include <chrono>
-#include <cstdio>
+#include "core/procedural_structures.h"
 
 namespace coverwalk {
 namespace {
@@ -119,30 +119,190 @@ double MinPairwiseDistance(const Structure& s) {
   return best;
 }
 
-// Expected node count from the placement rule, computed independently:
-// used vertices + sum over edges (n_e - 1) + sum over triangles of the
-// interior grid (n - 1)(n - 2) / 2 with n the largest n_e of the triangle.
-int64_t ExpectedNodeCount(const TriangleMesh& mesh, double spacing) {
-  std::set<int32_t> vertices;
-  std::map<std::pair<int32_t, int32_t>, int64_t> edges;
-  int64_t interior = 0;
+// ceil(length / spacing), at least 1: the segments of an edge.
+int64_t Segments(double length, double spacing) {
+  return std::max<int64_t>(1,
+                           static_cast<int64_t>(std::ceil(length / spacing)));
+}
+
+// Unique edges (sorted vertex pair) of the mesh.
+std::set<std::pair<int32_t, int32_t>> UniqueEdges(const TriangleMesh& mesh) {
+  std::set<std::pair<int32_t, int32_t>> edges;
   for (const Triangle& tri : mesh.triangles) {
-    int64_t n = 1;
     for (int k = 0; k < 3; ++k) {
-      vertices.insert(tri[k]);
-      const int32_t a = std::min(tri[k], tri[(k + 1) % 3]);
-      const int32_t b = std::max(tri[k], tri[(k + 1) % 3]);
-      const double len = (mesh.vertices[a] - mesh.vertices[b]).norm();
-      const int64_t ne =
-          std::max<int64_t>(1, static_cast<int64_t>(std::ceil(len / spacing)));
-      edges[{a, b}] = ne;
-      n = std::max(n, ne);
+      edges.insert({std::min(tri[k], tri[(k + 1) % 3]),
+                    std::max(tri[k], tri[(k + 1) % 3])});
     }
-    if (n >= 3) interior += (n - 1) * (n - 2) / 2;
   }
-  int64_t count = static_cast<int64_t>(vertices.size()) + interior;
-  for (const auto& [key, ne] : edges) count += ne - 1;
+  return edges;
+}
+
+// Vertex nodes plus edge nodes: used vertices + sum over edges (n_e - 1).
+// These come first in the node order; every later node is an interior one.
+int64_t VertexAndEdgeNodeCount(const TriangleMesh& mesh, double spacing) {
+  std::set<int32_t> vertices;
+  for (const Triangle& tri : mesh.triangles) {
+    for (int k = 0; k < 3; ++k) vertices.insert(tri[k]);
+  }
+  int64_t count = static_cast<int64_t>(vertices.size());
+  for (const auto& [a, b] : UniqueEdges(mesh)) {
+    count +=
+        Segments((mesh.vertices[a] - mesh.vertices[b]).norm(), spacing) - 1;
+  }
   return count;
+}
+
+// The largest edge count n of triangle t and its barycentric grid's
+// interior count (n - 1)(n - 2) / 2 (0 for n < 3).
+int64_t GridN(const TriangleMesh& mesh, int32_t t, double spacing) {
+  int64_t n = 1;
+  for (int k = 0; k < 3; ++k) {
+    n = std::max(
+        n, Segments((mesh.Corner(t, (k + 1) % 3) - mesh.Corner(t, k)).norm(),
+                    spacing));
+  }
+  return n;
+}
+int64_t GridCount(int64_t n) { return n >= 3 ? (n - 1) * (n - 2) / 2 : 0; }
+
+// The header's rule for keeping the grid: at most 2 area / spacing^2 nodes.
+bool KeepsGrid(const TriangleMesh& mesh, int32_t t, double spacing) {
+  const double area = 0.5 * TriangleCross(mesh.Corner(t, 0), mesh.Corner(t, 1),
+                                          mesh.Corner(t, 2))
+                                .norm();
+  return static_cast<double>(GridCount(GridN(mesh, t, spacing))) <=
+         2.0 * area / (spacing * spacing);
+}
+
+// Points of the triangular lattice described in structure.h on triangle t,
+// counted by brute force: every lattice point of a box around the triangle
+// is tested against the three edge lines.
+int64_t LatticePointCount(const TriangleMesh& mesh, int32_t t, double spacing) {
+  const std::array<Vec3, 3> p = {mesh.Corner(t, 0), mesh.Corner(t, 1),
+                                 mesh.Corner(t, 2)};
+  int k = 0;
+  double best = -1.0;
+  double h = 0.0;
+  for (int e = 0; e < 3; ++e) {
+    const double len = (p[(e + 1) % 3] - p[e]).norm();
+    h = std::max(h, len / static_cast<double>(Segments(len, spacing)));
+    if (len > best) {
+      best = len;
+      k = e;
+    }
+  }
+  const Vec3& a = p[k];
+  const Vec3& b = p[(k + 1) % 3];
+  const Vec3& c = p[(k + 2) % 3];
+  const double length = (b - a).norm();
+  const double xc = (c - a).dot(b - a) / length;
+  const double twice_area = TriangleCross(p[0], p[1], p[2]).norm();
+  const double height = twice_area / length;
+  const double lac = (c - a).norm();
+  const double lbc = (c - b).norm();
+  const double w = std::sqrt(spacing * spacing - 0.25 * h * h);
+  const double d = w - spacing / std::sqrt(3.0);
+  if (twice_area / (length + lac + lbc) <= d) return 0;
+  auto left = [&](double y) { return (d * lac + xc * y) / height; };
+  auto right = [&](double y) {
+    return length - (d * lbc + (length - xc) * y) / height;
+  };
+  const double row_step = std::sqrt(3.0) / 2.0 * spacing;
+  const double y0 = d + row_step;
+  const double x0 =
+      0.5 * (left(y0) + right(y0)) -
+      0.5 * spacing * std::floor(std::max(0.0, right(y0) - left(y0)) / spacing);
+  const double slack = 1e-9 * spacing;
+  int64_t count = 0;
+  for (int r = 0;; ++r) {
+    const double y = d + (r + 1) * row_step;
+    if (y > height) break;
+    const int m_lo = static_cast<int>(std::floor(-x0 / spacing)) - 2;
+    const int m_hi = static_cast<int>(std::ceil((length - x0) / spacing)) + 2;
+    for (int m = m_lo; m <= m_hi; ++m) {
+      const double x = x0 + (m + 0.5 * (r % 2)) * spacing;
+      if (x >= left(y) - slack && x <= right(y) + slack) ++count;
+    }
+  }
+  return count;
+}
+
+// Interior nodes the header's rule gives triangle t (no degenerate ones in
+// the meshes tested): none for n < 3, the grid when it keeps it, else the
+// lattice unless that is empty (none) or not smaller than the grid.
+int64_t ExpectedInteriorCount(const TriangleMesh& mesh, int32_t t,
+                              double spacing) {
+  const int64_t grid = GridCount(GridN(mesh, t, spacing));
+  if (grid == 0 || KeepsGrid(mesh, t, spacing)) return grid;
+  const int64_t lattice = LatticePointCount(mesh, t, spacing);
+  return lattice < grid ? lattice : grid;
+}
+
+// Expected node count from the placement rule, computed independently:
+// vertex and edge nodes plus each triangle's expected interior.
+int64_t ExpectedNodeCount(const TriangleMesh& mesh, double spacing) {
+  int64_t count = VertexAndEdgeNodeCount(mesh, spacing);
+  for (int32_t t = 0; t < mesh.num_triangles(); ++t) {
+    count += ExpectedInteriorCount(mesh, t, spacing);
+  }
+  return count;
+}
+
+// The previous placement: the full barycentric grid on every triangle.
+int64_t FullGridNodeCount(const TriangleMesh& mesh, double spacing) {
+  int64_t count = VertexAndEdgeNodeCount(mesh, spacing);
+  for (int32_t t = 0; t < mesh.num_triangles(); ++t) {
+    count += GridCount(GridN(mesh, t, spacing));
+  }
+  return count;
+}
+
+// The interior nodes listed for triangle t: ids from `first` on, the count
+// of vertex and edge nodes (VertexAndEdgeNodeCount).
+std::vector<int32_t> InteriorNodesOf(const Structure& s, int32_t t,
+                                     int64_t first) {
+  std::vector<int32_t> interior;
+  for (int32_t id : NodesOf(s, t)) {
+    if (id >= first) interior.push_back(id);
+  }
+  return interior;
+}
+
+// Total area and total (unique) edge length.
+double Area(const TriangleMesh& mesh) {
+  double area = 0.0;
+  for (int32_t t = 0; t < mesh.num_triangles(); ++t) {
+    area += 0.5 * TriangleCross(mesh.Corner(t, 0), mesh.Corner(t, 1),
+                                mesh.Corner(t, 2))
+                      .norm();
+  }
+  return area;
+}
+double EdgeLength(const TriangleMesh& mesh) {
+  double length = 0.0;
+  for (const auto& [a, b] : UniqueEdges(mesh)) {
+    length += (mesh.vertices[a] - mesh.vertices[b]).norm();
+  }
+  return length;
+}
+
+// One triangle (0, 0, 0), (length, 0, 0), (apex_x, height, 0).
+TriangleMesh Sliver(double length, double height, double apex_x) {
+  TriangleMesh mesh;
+  mesh.vertices = {Vec3(0, 0, 0), Vec3(length, 0, 0), Vec3(apex_x, height, 0)};
+  mesh.triangles = {{0, 1, 2}};
+  return mesh;
+}
+
+// The bundled closed stern section (40 m block, 5882 triangles), loaded with
+// the default options.
+const TriangleMesh& SternSection() {
+  static const TriangleMesh mesh =
+      LoadMesh(std::string(COVERWALK_TEST_DATA_DIR) +
+                   "/stern_section_twin_nozzle_vesseljs.stl",
+               MeshLoadOptions())
+          .mesh;
+  return mesh;
 }
 
 // A long thin triangle: 12 m by 0.3 m.
@@ -220,7 +380,7 @@ TEST(Structure, ZeroSpacingPlacesNodesAtTheVerticesOfInspectedTrianglesOnly) {
     EXPECT_EQ(one.nodes[v].position, mesh.vertices[v]);
 }
 
-TEST(Structure, NodeCountIsVerticesPlusEdgeAndInteriorGridNodes) {
+TEST(Structure, NodeCountIsVerticesPlusEdgeNodesPlusGridOrLatticeInteriors) {
   const TriangleMesh sphere = MakeUvSphere(UvSphereOptions());
   const TriangleMesh cubes = MakeRandomCubes(RandomCubesOptions());
   const TriangleMesh tubes = MakeInterwovenTubes(InterwovenTubesOptions());
@@ -232,9 +392,59 @@ TEST(Structure, NodeCountIsVerticesPlusEdgeAndInteriorGridNodes) {
     EXPECT_EQ(Build(MixedSizeMesh(), spacing).size(),
               ExpectedNodeCount(MixedSizeMesh(), spacing));
   }
+  // At 0.5 m no triangle of the three procedural structures is thin enough
+  // to leave the grid: the counts of the full grid, 3122, 300 and 4736.
+  EXPECT_EQ(Build(sphere, 0.5).size(), FullGridNodeCount(sphere, 0.5));
+  EXPECT_EQ(Build(sphere, 0.5).size(), 3122);
+  EXPECT_EQ(Build(cubes, 0.5).size(), FullGridNodeCount(cubes, 0.5));
+  EXPECT_EQ(Build(tubes, 0.5).size(), FullGridNodeCount(tubes, 0.5));
+  EXPECT_EQ(Build(tubes, 0.5).size(), 4736);
   // Unit cubes at 0.5 m: 14 vertices, 12 cube edges of 1 m and 24 face
   // diagonals of 0.71 m with one midpoint each, no interior: 50 a cube.
   EXPECT_EQ(Build(cubes, 0.5).size(), 6 * 50);
+}
+
+TEST(Structure, NoTriangleGetsMoreInteriorNodesThanItsBarycentricGrid) {
+  struct Case {
+    const char* name;
+    TriangleMesh mesh;
+  };
+  const std::vector<Case> cases = {
+      {"sphere", MakeUvSphere(UvSphereOptions())},
+      {"tubes", MakeInterwovenTubes(InterwovenTubesOptions())},
+      {"mixed", MixedSizeMesh()},
+      {"stern", SternSection()},
+  };
+  for (const Case& c : cases) {
+    for (double spacing : {0.5, 0.3}) {
+      const Structure s = Build(c.mesh, spacing);
+      const int64_t first = VertexAndEdgeNodeCount(c.mesh, spacing);
+      int grid_triangles = 0;
+      for (int32_t t = 0; t < c.mesh.num_triangles(); ++t) {
+        const int64_t n = GridN(c.mesh, t, spacing);
+        const std::vector<int32_t> interior = InteriorNodesOf(s, t, first);
+        ASSERT_LE(static_cast<int64_t>(interior.size()), GridCount(n))
+            << c.name << " triangle " << t << " at " << spacing;
+        if (!KeepsGrid(c.mesh, t, spacing) || n < 3) continue;
+        // A kept grid is the previous placement, node for node.
+        ++grid_triangles;
+        ASSERT_EQ(static_cast<int64_t>(interior.size()), GridCount(n));
+        // Weights as the header writes them, i/n computed as i * (1/n).
+        const double inv = 1.0 / static_cast<double>(n);
+        size_t k = 0;
+        for (int64_t i = 1; i <= n - 2; ++i) {
+          for (int64_t j = 1; i + j <= n - 1; ++j) {
+            const double wi = static_cast<double>(i) * inv;
+            const double wj = static_cast<double>(j) * inv;
+            EXPECT_EQ(s.nodes[interior[k++]].position,
+                      (1.0 - wi - wj) * c.mesh.Corner(t, 0) +
+                          wi * c.mesh.Corner(t, 1) + wj * c.mesh.Corner(t, 2));
+          }
+        }
+      }
+      EXPECT_GT(grid_triangles, 0) << c.name << " at " << spacing;
+    }
+  }
 }
 
 TEST(Structure, TrianglesSharingAnEdgeShareItsNodes) {
@@ -288,11 +498,39 @@ TEST(Structure, EveryPointOfEveryTriangleIsWithinSpacingOfANode) {
       {"long thin", LongThinTriangle(), 0.07},
       {"mixed", MixedSizeMesh(), 0.5},
       {"mixed", MixedSizeMesh(), 1.3},
+      {"mixed", MixedSizeMesh(), 0.17},
+      // Slivers: no interior nodes, and lattice interiors.
+      {"40 x 0.02 sliver", Sliver(40.0, 0.02, 13.0), 0.5},
+      {"40 x 0.02 right sliver", Sliver(40.0, 0.02, 0.0), 0.5},
+      {"40 x 2 sliver", Sliver(40.0, 2.0, 13.0), 0.5},
+      {"40 x 2 sliver", Sliver(40.0, 2.0, 13.0), 0.3},
+      {"40 x 1.3 right sliver", Sliver(40.0, 1.3, 0.0), 0.5},
+      {"20 x 4 triangle", Sliver(20.0, 4.0, 19.0), 0.5},
+      {"8 x 0.9 sliver", Sliver(8.0, 0.9, 4.0), 0.5},
   };
   for (const Case& c : cases) {
     EXPECT_LE(WorstGapRatio(c.mesh, c.spacing), 1.0)
         << c.name << " at spacing " << c.spacing;
   }
+  // The stern section: every thin triangle (height below 1/20 of the
+  // longest edge: its slivers, up to 40 m long) and every 8th other one.
+  const TriangleMesh& stern = SternSection();
+  const Structure s = Build(stern, 0.5);
+  int slivers = 0;
+  double worst = 0.0;
+  for (int32_t t = 0; t < stern.num_triangles(); ++t) {
+    const Vec3& a = stern.Corner(t, 0);
+    const Vec3& b = stern.Corner(t, 1);
+    const Vec3& c = stern.Corner(t, 2);
+    const double longest =
+        std::max({(b - a).norm(), (c - b).norm(), (a - c).norm()});
+    const bool thin = TriangleCross(a, b, c).norm() / longest < longest / 20;
+    if (!thin && t % 8 != 0) continue;
+    slivers += thin;
+    worst = std::max(worst, WorstGapOnTriangle(stern, s, t, 0.5) / 0.5);
+  }
+  EXPECT_GT(slivers, 1000);
+  EXPECT_LE(worst, 1.0);
 }
 
 TEST(Structure, RandomTrianglesAreCoveredWithinSpacing) {
@@ -541,6 +779,101 @@ TEST(Structure, LargeShipSizedMeshBuildsHundredsOfThousandsOfNodes) {
   const Structure s = Build(mesh, 0.5);
   EXPECT_EQ(s.size(), ExpectedNodeCount(mesh, 0.5));
   EXPECT_GT(s.size(), 100000);
+  // The pole fans' slivers need no interior node: 219602 instead of 228002.
+  EXPECT_LT(s.size(), FullGridNodeCount(mesh, 0.5));
+}
+
+TEST(Structure, SliverTriangleGetsNodesInProportionToItsAreaNotItsLength) {
+  const double spacing = 0.5;
+  // 40 m x 0.02 m (0.4 m^2): the grid had n = 80, 3081 interior nodes. Now
+  // the edge nodes cover it (its inradius, 0.01 m, is far below the lattice
+  // depth): 3 vertices + 79 + 26 + 54 edge nodes, none inside.
+  const TriangleMesh thin = Sliver(40.0, 0.02, 13.0);
+  const Structure s = Build(thin, spacing);
+  EXPECT_EQ(GridCount(GridN(thin, 0, spacing)), 3081);
+  EXPECT_EQ(s.size(), VertexAndEdgeNodeCount(thin, spacing));
+  EXPECT_EQ(s.size(), 3 + 79 + 26 + 54);
+  EXPECT_LE(s.size(), 3 + 2 * 40.0 / spacing);
+  EXPECT_TRUE(
+      InteriorNodesOf(s, 0, VertexAndEdgeNodeCount(thin, spacing)).empty());
+  EXPECT_LE(WorstGapOnTriangle(thin, s, 0, spacing), spacing);
+
+  // 40 m x 2 m (40 m^2, 160 spacing^2): a lattice of side 0.5 m in the
+  // part deeper than 0.14 m, 101 nodes, against 3081 for the grid.
+  const TriangleMesh wide = Sliver(40.0, 2.0, 13.0);
+  const Structure t = Build(wide, spacing);
+  const int64_t interior = static_cast<int64_t>(
+      InteriorNodesOf(t, 0, VertexAndEdgeNodeCount(wide, spacing)).size());
+  EXPECT_EQ(interior, LatticePointCount(wide, 0, spacing));
+  EXPECT_GT(interior, 0);
+  EXPECT_LE(interior, 40.0 / (spacing * spacing));
+  EXPECT_LE(WorstGapOnTriangle(wide, t, 0, spacing), spacing);
+}
+
+TEST(Structure, LatticeInteriorNodesAreSpacingApartAndAwayFromTheEdges) {
+  // A 20 m x 4 m triangle at 0.5 m: the grid (n = 40, 741 nodes) is more
+  // than 2 area / spacing^2 = 320, so the interior is the lattice (139).
+  const double spacing = 0.5;
+  const TriangleMesh mesh = Sliver(20.0, 4.0, 19.0);
+  ASSERT_FALSE(KeepsGrid(mesh, 0, spacing));
+  const Structure s = Build(mesh, spacing);
+  const std::vector<int32_t> interior =
+      InteriorNodesOf(s, 0, VertexAndEdgeNodeCount(mesh, spacing));
+  ASSERT_GT(interior.size(), 100u);
+  EXPECT_LT(interior.size(), 741u);
+  // Rows parallel to the longest edge (the x axis), spacing apart in x
+  // within a row, sqrt(3)/2 spacing between rows.
+  double closest = std::numeric_limits<double>::infinity();
+  std::set<int64_t> rows;
+  for (size_t a = 0; a < interior.size(); ++a) {
+    const Vec3& p = s.nodes[interior[a]].position;
+    // Depth >= w - spacing / sqrt(3) >= (sqrt(3)/2 - 1/sqrt(3)) spacing.
+    EXPECT_GE(
+        std::min({PointSegmentDistance(p, mesh.vertices[0], mesh.vertices[1]),
+                  PointSegmentDistance(p, mesh.vertices[1], mesh.vertices[2]),
+                  PointSegmentDistance(p, mesh.vertices[2], mesh.vertices[0])}),
+        0.288 * spacing);
+    const double row = p.y() / (std::sqrt(3.0) / 2.0 * spacing);  // rows
+    rows.insert(std::llround(row * 1e6));
+    for (size_t b = a + 1; b < interior.size(); ++b) {
+      closest = std::min(closest, (s.nodes[interior[b]].position - p).norm());
+    }
+  }
+  EXPECT_NEAR(closest, spacing, 1e-9);
+  // Rows sit at depth + r sqrt(3)/2 spacing: all share one fractional part.
+  std::set<int64_t> fractions;
+  for (int64_t r : rows) fractions.insert(((r % 1000000) + 1000000) % 1000000);
+  EXPECT_LE(fractions.size(), 2u);  // rounding at the 1e-6 boundary
+  EXPECT_LE(WorstGapOnTriangle(mesh, s, 0, spacing), spacing);
+}
+
+TEST(Structure, NodeCountScalesWithAreaOnRealMesh) {
+  // The bundled stern section at 0.5 m: 11530 m^2 of surface (46120
+  // spacing^2), 25578 m of edges. The full grid gave 650855 nodes (its 40 m
+  // slivers alone hundreds of thousands); measured now: 83239 = 2939
+  // vertices + 47114 edge nodes + 33186 interior nodes (0.72 per
+  // spacing^2). The edge nodes are fixed by the shared-edge rule.
+  const TriangleMesh& mesh = SternSection();
+  ASSERT_EQ(mesh.num_triangles(), 5882);
+  const double spacing = 0.5;
+  const Structure s = Build(mesh, spacing);
+  const double area = Area(mesh);
+  const double edge_length = EdgeLength(mesh);
+  const int64_t boundary = VertexAndEdgeNodeCount(mesh, spacing);
+  const int64_t interior = s.size() - boundary;
+  EXPECT_EQ(FullGridNodeCount(mesh, spacing), 650855);
+  EXPECT_EQ(s.size(), ExpectedNodeCount(mesh, spacing));
+  // Bound: vertex nodes + edge nodes (each edge has ceil(L_e / s) - 1 <
+  // L_e / s) + interior nodes, at most 2 area / s^2 on a grid triangle by
+  // the rule and about 1.15 (area at depth) / s^2 on a lattice triangle.
+  EXPECT_LE(interior, 2.0 * area / (spacing * spacing));
+  std::set<int32_t> used;
+  for (const Triangle& tri : mesh.triangles)
+    used.insert(tri.begin(), tri.end());
+  const double vertices = static_cast<double>(used.size());
+  EXPECT_LE(s.size(), vertices + edge_length / spacing +
+                          2.0 * area / (spacing * spacing));
+  EXPECT_LT(s.size(), 100000);
 }
 
 TEST(Structure, InvalidOptionsThrowInputErrorNamingSpacing) {
@@ -571,32 +904,6 @@ TEST(Structure, InvalidOptionsThrowInputErrorNamingSpacing) {
 TEST(Structure, SpacingThatWouldOverflowNodeIdsThrowsInputError) {
   const TriangleMesh sphere = MakeUvSphere(UvSphereOptions());
   EXPECT_THROW(Build(sphere, 1e-9), InputError);
-}
-
-
-TEST(StructureMeasure, Counts) {
-  auto report = [](const char* name, const TriangleMesh& m) {
-    double area = 0, perim = 0;
-    for (int32_t t = 0; t < m.num_triangles(); ++t) {
-      area += 0.5 * TriangleCross(m.Corner(t,0), m.Corner(t,1), m.Corner(t,2)).norm();
-    }
-    std::set<std::pair<int32_t,int32_t>> edges;
-    for (const Triangle& tri : m.triangles) for (int k=0;k<3;++k) edges.insert({std::min(tri[k],tri[(k+1)%3]), std::max(tri[k],tri[(k+1)%3])});
-    for (auto& e : edges) perim += (m.vertices[e.first]-m.vertices[e.second]).norm();
-    const auto t0 = std::chrono::steady_clock::now();
-    const Structure s = Build(m, 0.5);
-    const auto t1 = std::chrono::steady_clock::now();
-    std::printf("%-10s tris %6d area %9.1f edgelen %9.1f nodes %8d  (A/s^2 %8.0f, L/s %7.0f) %.1f ms\n", name, m.num_triangles(), area, perim, s.size(), area/0.25, perim/0.5, std::chrono::duration<double, std::milli>(t1-t0).count());
-  };
-  report("sphere", MakeUvSphere(UvSphereOptions()));
-  report("cubes", MakeRandomCubes(RandomCubesOptions()));
-  report("tubes", MakeInterwovenTubes(InterwovenTubesOptions()));
-  report("stern", LoadMesh(std::string(COVERWALK_TEST_DATA_DIR) + "/stern_section_twin_nozzle_vesseljs.stl", MeshLoadOptions()).mesh);
-  MeshLoadOptions prop;
-  prop.scale = 0.02;
-  prop.crop_box = Aabb(Vec3(-2, -1e9, -1e9), Vec3(1e9, 1e9, 1e9));
-  prop.cleaning.cancel_opposite_pairs = true;
-  report("propeller", LoadMesh(std::string(COVERWALK_SHARED_DIR) + "/meshes/propeller_4blade_shaft_bladex.stl", prop).mesh);
 }
 
 }  // namespace
