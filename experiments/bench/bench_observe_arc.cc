@@ -17,7 +17,7 @@
 #include <random>
 
 #include "core/mesh_loader.h"
-#include "core/node_index.h"
+#include "core/inspection_problem.h"
 #include "core/procedural_structures.h"
 #include "core/scene.h"
 #include "core/sonar_model.h"
@@ -28,10 +28,7 @@ namespace {
 
 struct Workload {
   std::string name;
-  std::unique_ptr<Scene> scene;
-  Structure structure;
-  std::unique_ptr<NodeIndex> index;
-  std::unique_ptr<SonarModel> sonar;
+  std::unique_ptr<InspectionProblem> problem;
   std::vector<std::pair<Configuration, Configuration>> arcs;
   // The sight lines ObserveArc casts, arc by arc.
   std::vector<std::vector<Vec3>> ray_from, ray_to;
@@ -45,30 +42,26 @@ std::unique_ptr<Workload> MakeWorkload(const std::string& name,
   std::vector<ScenePart> parts(1);
   parts[0].name = name;
   parts[0].mesh = std::move(mesh);
-  w->scene = std::make_unique<Scene>(std::move(parts));
   StructureOptions structure_options;
   structure_options.spacing = spacing;
-  w->structure = BuildStructure(w->scene->mesh(), w->scene->inspect_mask(),
-                                structure_options);
-  std::vector<Vec3> points;
-  for (const StructureNode& n : w->structure.nodes) points.push_back(n.position);
-  w->index = std::make_unique<NodeIndex>(points);
-  w->sonar = std::make_unique<SonarModel>(SonarOptions(), w->structure,
-                                          *w->index, w->scene->rays());
+  w->problem = std::make_unique<InspectionProblem>(
+      std::move(parts), structure_options, SonarOptions(), VehicleOptions());
+  const Scene& scene = w->problem->scene();
+  const SonarModel& sonar = w->problem->sonar();
 
   // Arcs of 1-5 m starting 1-8 m from the structure, random pitch.
   std::mt19937_64 rng(seed);
   auto uniform = [&](double lo, double hi) {
     return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
   };
-  const Aabb box = w->scene->Bounds().Grown(8.0);
+  const Aabb box = scene.Bounds().Grown(8.0);
   while (static_cast<int>(w->arcs.size()) < num_arcs) {
     Configuration from, to;
     from.position = Vec3(uniform(box.min.x(), box.max.x()),
                          uniform(box.min.y(), box.max.y()),
                          uniform(box.min.z(), box.max.z()));
     const double clearance =
-        w->scene->collisions().Clearance(from.position, 8.0);
+        scene.collisions().Clearance(from.position, 8.0);
     if (clearance < 1.0 || clearance >= 8.0) continue;
     const Vec3 dir(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
     to.position = from.position + uniform(1.0, 5.0) * dir.normalized();
@@ -78,10 +71,12 @@ std::unique_ptr<Workload> MakeWorkload(const std::string& name,
   std::vector<int32_t> nodes;
   for (const auto& [from, to] : w->arcs) {
     std::vector<Vec3> positions;
-    w->sonar->SweptFanPoses(from, to, ArcYaw(from.position, to.position, 0.0),
-                            &nodes, &positions);
+    sonar.SweptFanPoses(from, to, ArcYaw(from.position, to.position, 0.0),
+                        &nodes, &positions);
     std::vector<Vec3> targets;
-    for (int32_t k : nodes) targets.push_back(w->structure.nodes[k].position);
+    for (int32_t k : nodes) {
+      targets.push_back(w->problem->structure().nodes[k].position);
+    }
     w->ray_from.push_back(std::move(positions));
     w->ray_to.push_back(std::move(targets));
   }
@@ -111,7 +106,7 @@ void BM_ObserveArc(benchmark::State& state, const std::string& name) {
   ObserveStats stats;
   for (auto _ : state) {
     for (const auto& [from, to] : w.arcs) {
-      benchmark::DoNotOptimize(w.sonar->ObserveArc(from, to, &stats));
+      benchmark::DoNotOptimize(w.problem->sonar().ObserveArc(from, to, &stats));
     }
   }
   state.counters["arcs/s"] = benchmark::Counter(
@@ -120,8 +115,8 @@ void BM_ObserveArc(benchmark::State& state, const std::string& name) {
       static_cast<double>(stats.candidates), benchmark::Counter::kIsRate);
   state.counters["rays/s"] = benchmark::Counter(
       static_cast<double>(stats.rays), benchmark::Counter::kIsRate);
-  state.counters["nodes"] = static_cast<double>(w.structure.size());
-  state.counters["triangles"] = static_cast<double>(w.scene->mesh().num_triangles());
+  state.counters["nodes"] = static_cast<double>(w.problem->structure().size());
+  state.counters["triangles"] = static_cast<double>(w.problem->scene().mesh().num_triangles());
 }
 
 // The candidate stage alone (tree walk, crossing, range, field of view).
@@ -132,7 +127,7 @@ void BM_SweptFanPoses(benchmark::State& state, const std::string& name) {
   std::vector<Vec3> positions;
   for (auto _ : state) {
     for (const auto& [from, to] : w.arcs) {
-      w.sonar->SweptFanPoses(from, to, ArcYaw(from.position, to.position, 0.0),
+      w.problem->sonar().SweptFanPoses(from, to, ArcYaw(from.position, to.position, 0.0),
                              &nodes, &positions, &stats);
       benchmark::DoNotOptimize(nodes.data());
     }
@@ -151,7 +146,7 @@ void BM_RawOcclusion(benchmark::State& state, const std::string& name) {
   for (auto _ : state) {
     for (size_t a = 0; a < w.arcs.size(); ++a) {
       occluded.assign(w.ray_from[a].size(), 0);
-      w.scene->rays().OccludedBatch(w.ray_from[a], w.ray_to[a], occluded);
+      w.problem->scene().rays().OccludedBatch(w.ray_from[a], w.ray_to[a], occluded);
       benchmark::DoNotOptimize(occluded.data());
       rays += static_cast<int64_t>(occluded.size());
     }
@@ -173,7 +168,6 @@ class RatioReporter : public benchmark::ConsoleReporter {
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    for (const auto& [key, value] : rays_per_second_) std::printf("%s %g\n", key.c_str(), value);
     for (const std::string structure : {"sphere", "dtc_stern"}) {
       const auto kernel = rays_per_second_.find("BM_ObserveArc/" + structure);
       const auto raw = rays_per_second_.find("BM_RawOcclusion/" + structure);

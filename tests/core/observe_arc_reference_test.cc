@@ -11,7 +11,7 @@
 #include <cmath>
 #include <random>
 
-#include "core/node_index.h"
+#include "core/inspection_problem.h"
 #include "core/procedural_structures.h"
 #include "core/scene.h"
 #include "core/sonar_model.h"
@@ -64,37 +64,25 @@ std::vector<int32_t> BruteForceObserve(const Structure& structure,
   return observed;
 }
 
-struct Fixture {
-  std::unique_ptr<Scene> scene;
-  Structure structure;
-  std::unique_ptr<NodeIndex> index;
-  std::unique_ptr<SonarModel> sonar;
-
-  Fixture(TriangleMesh mesh, double spacing) {
-    std::vector<ScenePart> parts(1);
-    parts[0].name = "structure";
-    parts[0].mesh = std::move(mesh);
-    scene = std::make_unique<Scene>(std::move(parts));
-    StructureOptions options;
-    options.spacing = spacing;
-    structure = BuildStructure(scene->mesh(), scene->inspect_mask(), options);
-    std::vector<Vec3> points;
-    for (const StructureNode& n : structure.nodes) points.push_back(n.position);
-    index = std::make_unique<NodeIndex>(points);
-    sonar = std::make_unique<SonarModel>(SonarOptions(), structure, *index,
-                                         scene->rays());
-  }
-};
+std::unique_ptr<InspectionProblem> Problem(TriangleMesh mesh, double spacing) {
+  std::vector<ScenePart> parts(1);
+  parts[0].name = "structure";
+  parts[0].mesh = std::move(mesh);
+  StructureOptions structure;
+  structure.spacing = spacing;
+  return std::make_unique<InspectionProblem>(std::move(parts), structure,
+                                             SonarOptions(), VehicleOptions());
+}
 
 // Arcs of 0.5-6 m between random points of `box` at least `keep_out` from the
 // origin-centred structure, with random pitch: the kind a roadmap makes.
-void CompareOnRandomArcs(const Fixture& f, const Aabb& box, uint64_t seed,
+void CompareOnRandomArcs(const InspectionProblem& f, const Aabb& box, uint64_t seed,
                          int arcs, int64_t* total_observed) {
   std::mt19937_64 rng(seed);
   auto uniform = [&](double lo, double hi) {
     return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
   };
-  const Aabb bounds = f.scene->Bounds();
+  const Aabb bounds = f.scene().Bounds();
   for (int a = 0; a < arcs; ++a) {
     Configuration from, to;
     do {
@@ -105,9 +93,9 @@ void CompareOnRandomArcs(const Fixture& f, const Aabb& box, uint64_t seed,
     const Vec3 dir = Vec3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
     to.position = from.position + uniform(0.5, 6.0) * dir.normalized();
     to.pitch = uniform(-kPi / 2, kPi / 2);
-    const auto fast = f.sonar->ObserveArc(from, to);
-    const auto reference =
-        BruteForceObserve(f.structure, f.scene->rays(), f.sonar->options(), from, to);
+    const auto fast = f.sonar().ObserveArc(from, to);
+    const auto reference = BruteForceObserve(
+        f.structure(), f.scene().rays(), f.sonar().options(), from, to);
     ASSERT_EQ(fast, reference) << "seed " << seed << " arc " << a;
     *total_observed += static_cast<int64_t>(fast.size());
   }
@@ -115,10 +103,10 @@ void CompareOnRandomArcs(const Fixture& f, const Aabb& box, uint64_t seed,
 
 TEST(ObserveArcReference, MatchesBruteForceOnRandomArcsAroundTheSphere) {
   UvSphereOptions sphere;  // radius 5 m: the paper's sphere scaled to 10 m
-  Fixture f(MakeUvSphere(sphere), 0.5);
+  const auto f = Problem(MakeUvSphere(sphere), 0.5);
   int64_t observed = 0;
   for (uint64_t seed : {1u, 2u, 3u}) {
-    CompareOnRandomArcs(f, Aabb(Vec3::Constant(-13), Vec3::Constant(13)), seed,
+    CompareOnRandomArcs(*f, Aabb(Vec3::Constant(-13), Vec3::Constant(13)), seed,
                         60, &observed);
   }
   // The comparison is not vacuous: the arcs see a good many nodes.
@@ -127,10 +115,11 @@ TEST(ObserveArcReference, MatchesBruteForceOnRandomArcsAroundTheSphere) {
 
 TEST(ObserveArcReference, MatchesBruteForceOnRandomArcsAroundTheCubes) {
   RandomCubesOptions cubes;
-  Fixture f(MakeRandomCubes(cubes), 0.25);
+  const auto f = Problem(MakeRandomCubes(cubes), 0.25);
   int64_t observed = 0;
   for (uint64_t seed : {4u, 5u, 6u}) {
-    CompareOnRandomArcs(f, f.scene->Bounds().Grown(6.0), seed, 60, &observed);
+    CompareOnRandomArcs(*f, f->scene().Bounds().Grown(6.0), seed, 60,
+                        &observed);
   }
   EXPECT_GT(observed, 200);
 }
