@@ -1,5 +1,6 @@
 # coverwalk::experiments — configs, the command line, runners and reports.
 add_library(coverwalk_experiments
+  build_graph_command.cc
   config_reader.cc
   experiment_config.cc
   scene_builder.cc

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/errors.h"
+#include "experiments/build_graph_command.h"
 #include "experiments/command.h"
 #include "experiments/mesh_info_command.h"
 
@@ -31,6 +32,7 @@ int main(int argc, char** argv) {
 
   CommandAction action;
   RegisterMeshInfoCommand(app, &action);
+  RegisterBuildGraphCommand(app, &action);
 
   try {
     app.parse(argc, argv);

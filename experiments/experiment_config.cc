@@ -65,6 +65,49 @@ void ReadSonar(ConfigMap& root, SonarOptions* sonar) {
   Validate(*sonar, *map);
 }
 
+void ReadViewSearch(ConfigMap& planner, ViewSearchOptions* view) {
+  std::optional<ConfigMap> map = planner.FindMap("view_search");
+  if (!map) return;
+  map->Read("preferred_range", &view->preferred_range, Range::AtLeast(0));
+  map->Read("view_from_front", &view->view_from_front);
+  map->Read("max_front_angle_deg", &view->max_front_angle_deg,
+            Range::OpenClosed(0, 90));
+  map->Read("front_weight", &view->front_weight, Range::AtLeast(0));
+  map->Read("max_iterations", &view->max_iterations, Range::AtLeast(1));
+  map->Finish();
+  Validate(*view, *map);
+}
+
+void ReadPlanner(ConfigMap& root, RoadmapOptions* planner) {
+  std::optional<ConfigMap> map = root.FindMap("planner");
+  if (!map) return;
+  map->Read("k", &planner->k, Range::AtLeast(1));
+  map->Read("missing_view_fraction", &planner->missing_view_fraction,
+            Range::Closed(0, 1));
+  map->Read("pitch_weight", &planner->pitch_weight, Range::AtLeast(0));
+  int samples = 0;
+  if (map->Read("max_samples", &samples, Range::AtLeast(0))) {
+    planner->max_samples = samples;
+  }
+  if (map->Read("stall_samples", &samples, Range::AtLeast(1))) {
+    planner->stall_samples = samples;
+  }
+  map->Read("require_new_coverage", &planner->require_new_coverage);
+  map->Read("connector_distance", &planner->connector_distance,
+            Range::AtLeast(0));
+  map->Read("view_tries", &planner->view_tries, Range::AtLeast(0));
+  map->Read("view_edge_length", &planner->view_edge_length, Range::Above(0));
+  map->Read("time_limit", &planner->time_limit, Range::Above(0));
+  map->Read("max_batch", &planner->max_batch, Range::AtLeast(1));
+  double deg = 0.0;
+  if (map->Read("vertical_yaw_deg", &deg, Range::Closed(-180, 180))) {
+    planner->vertical_yaw = DegToRad(deg);
+  }
+  ReadViewSearch(*map, &planner->view_search);
+  map->Finish();
+  Validate(*planner, *map);
+}
+
 void ReadVehicle(ConfigMap& root, VehicleOptions* vehicle) {
   std::optional<ConfigMap> map = root.FindMap("vehicle");
   if (!map) return;
@@ -150,6 +193,9 @@ void ReadMeshOnlyKeys(ConfigMap& map, PartConfig* part) {
   map.Read("submeshes", &part->load.submeshes);
   map.Read("weld_tolerance", &part->load.cleaning.weld_tolerance,
            Range::AtLeast(0));
+  map.Read("min_triangle_area", &part->load.cleaning.min_triangle_area,
+           Range::AtLeast(0));
+  map.Read("cancel_opposite_pairs", &part->load.cleaning.cancel_opposite_pairs);
 }
 
 // `names` collects the explicit part names read so far (they must be
@@ -340,7 +386,7 @@ ExperimentConfig LoadExperimentConfig(
   ConfigMap root = document.Root();
   // Unknown sections first: a misspelt section name is the likelier mistake.
   for (std::string_view section :
-       {"seed", "structure", "vehicle", "sonar", "cspace", "start"}) {
+       {"seed", "structure", "vehicle", "sonar", "cspace", "start", "planner"}) {
     root.Has(section);
   }
   root.Finish();
@@ -349,6 +395,8 @@ ExperimentConfig LoadExperimentConfig(
   ReadStructure(root, base_dir, &config);
   ReadVehicle(root, &config.vehicle);
   ReadSonar(root, &config.sonar);
+  ReadPlanner(root, &config.planner);
+  config.planner.seed = config.seed;
   config.cspace = ReadCspace(root);
   config.start = ReadStart(root, config.cspace);
   return config;

@@ -25,6 +25,9 @@
 //         crop: {min: [x, y, z], max: [x, y, z]}  # m, after scale+transform
 //         submeshes: [name, ...] # keep only these sub-meshes (default all)
 //         weld_tolerance: 0.0    # m, 0 welds exactly equal vertices only
+//         min_triangle_area: 0.0 # m^2, triangles at most this are dropped
+//         cancel_opposite_pairs: false  # drop both triangles of a pair on
+//                                # the same vertices with opposite windings
 //       - procedural: sphere     # sphere | cubes | tubes, instead of mesh:
 //         radius: 5              # sphere: m
 //         segments: 24           # sphere: >= 3
@@ -45,7 +48,7 @@
 //         # name, role, scale, translate and rotate_deg apply to procedural
 //         # parts too (for tubes, `scale` is the part scale, which is the same
 //         # as InterwovenTubesOptions::scale: every coordinate is multiplied);
-//         # crop, submeshes and weld_tolerance are for mesh parts only.
+//         # crop, submeshes and the cleaning keys are for mesh parts only.
 //         # Exactly one of mesh / procedural per part; at least one part
 //         # must have role inspect.
 //   vehicle:
@@ -67,8 +70,30 @@
 //   start:                       # optional start configuration q0
 //     position: [x, y, z]        # m, required in the section; inside cspace
 //     pitch_deg: 0               # sonar pitch, -90 <= x <= 90
+//                                # (absent: found automatically, see
+//                                # InspectionProblem::DefaultStart)
+//   planner:                     # the roadmap (core/roadmap_builder.h)
+//     k: 10                      # nearest neighbours per sample
+//     missing_view_fraction: 0.05  # eps: below it, ADD_MISSING_VIEW
+//     pitch_weight: 1.0          # m per rad in the C-space metric
+//     max_samples: 200000        # ADD_TO_GRAPH draws in all
+//     stall_samples: 5000        # draws without new coverage before views
+//     require_new_coverage: true # keep only samples that see something new
+//     connector_distance: 0      # m, ... or are this far from the graph
+//                                # (0 = the sonar's max range)
+//     view_tries: 20             # view-search starts per missing node
+//     view_edge_length: 1.0      # m, the edge planted across the fan
+//     time_limit: 600            # s, the whole build
+//     max_batch: 64              # samples evaluated in parallel at most
+//     vertical_yaw_deg: 0        # yaw of sampled vertical arcs
+//     view_search:               # core/view_search.h
+//       preferred_range: 0       # m, 0 = middle of the sonar's range
+//       view_from_front: true
+//       max_front_angle_deg: 80
+//       front_weight: 1.0
+//       max_iterations: 50
 //
-// Sections `planner:` and `solver:` are not accepted yet (later issues).
+// The section `solver:` is not accepted yet (a later issue).
 #pragma once
 
 #include <cstdint>
@@ -79,6 +104,7 @@
 #include "core/geometry.h"
 #include "core/mesh_loader.h"
 #include "core/procedural_structures.h"
+#include "core/roadmap_builder.h"
 #include "core/scene.h"
 #include "core/sonar_model.h"
 #include "core/structure.h"
@@ -128,6 +154,8 @@ struct ExperimentConfig {
   SonarOptions sonar;
   std::optional<CspaceBox> cspace;
   std::optional<Configuration> start;
+  // The roadmap builder (section planner:); its seed is the top-level seed.
+  RoadmapOptions planner;
 };
 
 // Reads, overrides ("key.path=value", applied to the YAML tree before any

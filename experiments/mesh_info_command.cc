@@ -88,7 +88,9 @@ void FormatPart(std::ostream& out, size_t index, const PartConfig& part,
   Line(out, "cleaning",
        "welded " + std::to_string(c.welded_vertices) + " vertices, dropped " +
            std::to_string(c.degenerate_triangles) + " degenerate + " +
-           std::to_string(c.duplicate_triangles) + " duplicate triangles, " +
+           std::to_string(c.duplicate_triangles) + " duplicate + " +
+           std::to_string(c.cancelled_triangles) +
+           " cancelled opposite-pair triangles, " +
            std::to_string(c.unused_vertices) + " unused vertices");
   Line(out, "cropped", Plural(loaded.cropped_triangles, "triangle"));
   Line(out, "edges",

@@ -319,9 +319,9 @@ TEST(ExperimentConfig, OutOfRangeValueNamesTheAcceptedRange) {
 }
 
 TEST(ExperimentConfig, UnknownSectionIsAnError) {
-  EXPECT_EQ(LoadError(std::string(kMinimal) + "planner: {k: 10}\n"),
-            "CONFIG: planner: unknown key (accepted: seed, structure, "
-            "vehicle, sonar, cspace, start)");
+  EXPECT_EQ(LoadError(std::string(kMinimal) + "plotting: {k: 10}\n"),
+            "CONFIG: plotting: unknown key (accepted: seed, structure, "
+            "vehicle, sonar, cspace, start, planner)");
   EXPECT_TRUE(StartsWith(LoadError(std::string(kMinimal) + "solver: {}\n"),
                          "CONFIG: solver: unknown key"));
   EXPECT_TRUE(StartsWith(LoadError(std::string(kMinimal) + "sonr: {}\n"),
@@ -463,8 +463,12 @@ TEST(ExperimentConfig, OverridesAreValidatedLikeTheFile) {
   EXPECT_TRUE(StartsWith(LoadError(kMinimal, {"sonar.max_rnge=3"}),
                          "CONFIG: sonar.max_rnge: unknown key; did you mean "
                          "'max_range'?"));
-  EXPECT_TRUE(StartsWith(LoadError(kMinimal, {"planner.k=10"}),
-                         "CONFIG: planner: unknown key"));
+  EXPECT_TRUE(StartsWith(
+      LoadError(kMinimal, {"planner.max_sample=10"}),
+      "CONFIG: planner.max_sample: unknown key; did you mean 'max_samples'?"));
+  EXPECT_EQ(LoadError(kMinimal, {"planner.k=0"}),
+            "CONFIG: planner.k: 0 is out of range (accepted: k >= 1) "
+            "[from override 'planner.k=0']");
   EXPECT_EQ(LoadError(kMinimal, {"structure.parts[2].radius=1"}),
             "CONFIG: structure.parts: bad override "
             "'structure.parts[2].radius=1': index 2 is out of range (the "
