@@ -1,4 +1,17 @@
 # coverwalk::solvers — LP backends, branch-and-cut, postman models, walks.
-add_library(coverwalk_solvers INTERFACE)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
+pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
+
+add_library(coverwalk_solvers
+  clp_lp_backend.cc
+  ipopt_lp_backend.cc
+  lp_backend.cc
+  lp_model.cc
+)
 add_library(coverwalk::solvers ALIAS coverwalk_solvers)
-target_link_libraries(coverwalk_solvers INTERFACE coverwalk::core)
+target_include_directories(coverwalk_solvers PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(coverwalk_solvers
+  PUBLIC coverwalk::core
+  PRIVATE PkgConfig::IPOPT PkgConfig::CLP PkgConfig::CBC coverwalk_warnings)
