@@ -66,7 +66,7 @@ struct RoadmapOptions {
   // switches to ADD_MISSING_VIEW even above missing_view_fraction (a large
   // unobservable region would otherwise use up max_samples).
   int64_t stall_samples = 5000;
-  int view_tries = 20;                 // view-search starts per missing node
+  int view_tries = 100;                // view-search starts per missing node
   double view_edge_length = 1.0;       // m, DRAW_EDGE's edge across the fan
   double time_limit = 600.0;           // s of wall time for the whole build
   int max_batch = 64;                  // samples evaluated in parallel at most

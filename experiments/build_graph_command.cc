@@ -22,7 +22,7 @@ void Row(std::ostringstream& out, const std::string& name,
 std::string Seconds(double s) {
   if (s < 0.0) return "not reached";
   std::ostringstream out;
-  out << std::fixed << std::setprecision(2) << s;
+  out << std::fixed << std::setprecision(3) << s;
   return out.str();
 }
 

@@ -81,7 +81,7 @@
 //     require_new_coverage: true # keep only samples that see something new
 //     connector_distance: 0      # m, ... or are this far from the graph
 //                                # (0 = the sonar's max range)
-//     view_tries: 20             # view-search starts per missing node
+//     view_tries: 100            # view-search starts per missing node
 //     view_edge_length: 1.0      # m, the edge planted across the fan
 //     time_limit: 600            # s, the whole build
 //     max_batch: 64              # samples evaluated in parallel at most

@@ -2,13 +2,6 @@ include(GoogleTest)
 
 # One executable per suite: suites build and fail independently.
 function(coverwalk_add_test name)
-  # TEMPORARY while the suites are being written: skip missing files.
-  foreach(src ${ARGN})
-    if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${src})
-      message(WARNING "test source ${src} missing: ${name} skipped")
-      return()
-    endif()
-  endforeach()
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE coverwalk::experiments GTest::gtest_main coverwalk_warnings)
   target_compile_definitions(${name} PRIVATE
@@ -30,6 +23,12 @@ coverwalk_add_test(scene_test core/scene_test.cc)
 coverwalk_add_test(node_index_test core/node_index_test.cc)
 coverwalk_add_test(sonar_model_test core/sonar_model_test.cc)
 coverwalk_add_test(observe_arc_reference_test core/observe_arc_reference_test.cc)
+coverwalk_add_test(coverage_graph_test core/coverage_graph_test.cc)
+coverwalk_add_test(view_search_test core/view_search_test.cc)
+coverwalk_add_test(roadmap_builder_test core/roadmap_builder_test.cc)
+
+# solvers
+coverwalk_add_test(lp_backend_test solvers/lp_backend_test.cc)
 
 # experiments
 coverwalk_add_test(config_reader_test experiments/config_reader_test.cc)
