@@ -12,3 +12,6 @@ echo "== coverwalk mesh-info configs/sphere.yaml --spacing 0   (the paper's sphe
 echo
 echo "== coverwalk mesh-info configs/stern_section.yaml   (a bundled real mesh)"
 ./build/experiments/coverwalk mesh-info configs/stern_section.yaml
+echo
+echo "== coverwalk build-graph configs/ship_stern.yaml --out build/ship_stern.cwg   (roadmap to full coverage)"
+./build/experiments/coverwalk build-graph configs/ship_stern.yaml --out build/ship_stern.cwg
