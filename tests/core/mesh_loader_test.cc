@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "tests/test_support.h"
 
 namespace coverwalk {
 namespace {
@@ -32,36 +33,6 @@ std::string DataPath(const std::string& name) {
 std::string SharedMesh(const std::string& name) {
   return std::string(COVERWALK_SHARED_DIR) + "/meshes/" + name;
 }
-
-// A fresh directory per test, removed afterwards.
-class ScratchDir {
- public:
-  ScratchDir() {
-    const ::testing::TestInfo* info =
-        ::testing::UnitTest::GetInstance()->current_test_info();
-    path_ = fs::path(::testing::TempDir()) /
-            ("coverwalk_mesh_loader_" + std::string(info->name()) + "_" +
-             std::to_string(::getpid()));
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~ScratchDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  std::string File(const std::string& name) const {
-    return (path_ / name).string();
-  }
-  std::string Write(const std::string& name, const std::string& bytes) const {
-    const std::string file = File(name);
-    std::ofstream out(file, std::ios::binary);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    return file;
-  }
-
- private:
-  fs::path path_;
-};
 
 // Binary STL: 80-byte header, uint32 count, then per facet a normal, three
 // corners (float32 each) and a uint16 attribute; little endian (x86).
@@ -144,7 +115,7 @@ void ExpectLoadFails(const std::string& path,
 // ------------------------------------------------------------- fixtures
 
 TEST(MeshLoader, StlAsciiAndBinaryGiveSameCleanedMesh) {
-  ScratchDir dir;
+  coverwalk::test::TempDir dir("coverwalk_mesh_loader");
   const TriangleMesh cube = UnitCube();
   const std::string binary =
       dir.Write("cube_binary.stl", BinaryStl(cube, cube.num_triangles()));
@@ -244,7 +215,7 @@ TEST(MeshLoader, UnknownSubMeshNameIsAnErrorListingTheNamesPresent) {
 }
 
 TEST(MeshLoader, UnnamedSubMeshesAreListedAsUnnamedInTheError) {
-  ScratchDir dir;
+  coverwalk::test::TempDir dir("coverwalk_mesh_loader");
   const std::string path =
       dir.Write("unnamed.stl", BinaryStl(UnitCube(), 12));  // binary: no name
   MeshLoadOptions options;
@@ -354,7 +325,7 @@ TEST(MeshLoader, DirectoryThrowsInputErrorNamingThePath) {
 }
 
 TEST(MeshLoader, UnreadableFileThrowsInputErrorNamingThePath) {
-  ScratchDir dir;
+  coverwalk::test::TempDir dir("coverwalk_mesh_loader");
   const std::string path = dir.Write("locked.stl", BinaryStl(UnitCube(), 12));
   fs::permissions(path, fs::perms::none);
   if (std::FILE* file = std::fopen(path.c_str(), "rb")) {
@@ -365,7 +336,7 @@ TEST(MeshLoader, UnreadableFileThrowsInputErrorNamingThePath) {
 }
 
 TEST(MeshLoader, TruncatedBinaryStlThrowsInputError) {
-  ScratchDir dir;
+  coverwalk::test::TempDir dir("coverwalk_mesh_loader");
   TriangleMesh one = UnitCube();
   one.triangles.resize(1);
   const std::string path = dir.Write("truncated.stl", BinaryStl(one, 100));
@@ -373,7 +344,7 @@ TEST(MeshLoader, TruncatedBinaryStlThrowsInputError) {
 }
 
 TEST(MeshLoader, CorruptFilesOfEveryFormatThrowInputErrorNotACrash) {
-  ScratchDir dir;
+  coverwalk::test::TempDir dir("coverwalk_mesh_loader");
   std::string nan_facet = BinaryStl(UnitCube(), 12);
   const float nan = std::numeric_limits<float>::quiet_NaN();
   std::memcpy(&nan_facet[84 + 12], &nan, sizeof(float));  // first corner x

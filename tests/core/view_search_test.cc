@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/inspection_problem.h"
 #include "core/procedural_structures.h"
 #include "core/scene.h"
 #include "core/structure.h"
@@ -80,28 +81,23 @@ class World {
  public:
   World(std::vector<ScenePart> parts, CspaceBox cspace = CspaceBox(),
         const ViewSearchOptions& search = ViewSearchOptions()) {
-    scene_ = std::make_unique<Scene>(std::move(parts));
-    structure_ = BuildStructure(scene_->mesh(), scene_->inspect_mask(),
-                                StructureOptions{0.5});
-    std::vector<Vec3> positions;
-    for (const StructureNode& node : structure_.nodes) {
-      positions.push_back(node.position);
-    }
-    index_ = std::make_unique<NodeIndex>(positions);
-    sonar_ = std::make_unique<SonarModel>(SonarOptions(), structure_, *index_,
-                                          scene_->rays());
-    if (cspace.box.IsEmpty()) cspace.box = scene_->Bounds().Grown(10.0);
-    validator_ = std::make_unique<MotionValidator>(scene_->collisions(), cspace,
-                                                   VehicleOptions{1.0});
-    search_ = std::make_unique<ViewSearch>(search, *sonar_, *validator_);
+    std::optional<CspaceBox> box;
+    if (!cspace.box.IsEmpty()) box = cspace;
+    // Spacing 0.5 m, default sonar, vehicle radius 1 m; the default box is
+    // the scene bounds grown by the sonar's 10 m range.
+    problem_ = std::make_unique<InspectionProblem>(
+        std::move(parts), StructureOptions{0.5}, SonarOptions(),
+        VehicleOptions{1.0}, box);
+    search_ = std::make_unique<ViewSearch>(search, problem_->sonar(),
+                                           problem_->validator());
   }
 
-  const Scene& scene() const { return *scene_; }
-  const Structure& structure() const { return structure_; }
-  const SonarModel& sonar() const { return *sonar_; }
-  const MotionValidator& validator() const { return *validator_; }
+  const Scene& scene() const { return problem_->scene(); }
+  const Structure& structure() const { return problem_->structure(); }
+  const SonarModel& sonar() const { return problem_->sonar(); }
+  const MotionValidator& validator() const { return problem_->validator(); }
   const ViewSearch& search() const { return *search_; }
-  const CspaceBox& cspace() const { return validator_->cspace(); }
+  const CspaceBox& cspace() const { return problem_->cspace(); }
 
   SonarPose RandomStart(std::mt19937_64& rng) const {
     SonarPose start;
@@ -114,9 +110,9 @@ class World {
   // The node nearest to `p`.
   int32_t NearestNode(const Vec3& p) const {
     int32_t best = 0;
-    for (int32_t i = 1; i < structure_.size(); ++i) {
-      if ((structure_.nodes[i].position - p).norm() <
-          (structure_.nodes[best].position - p).norm()) {
+    for (int32_t i = 1; i < structure().size(); ++i) {
+      if ((structure().nodes[i].position - p).norm() <
+          (structure().nodes[best].position - p).norm()) {
         best = i;
       }
     }
@@ -124,11 +120,7 @@ class World {
   }
 
  private:
-  std::unique_ptr<Scene> scene_;
-  Structure structure_;
-  std::unique_ptr<NodeIndex> index_;
-  std::unique_ptr<SonarModel> sonar_;
-  std::unique_ptr<MotionValidator> validator_;
+  std::unique_ptr<InspectionProblem> problem_;
   std::unique_ptr<ViewSearch> search_;
 };
 

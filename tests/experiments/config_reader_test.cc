@@ -1,4 +1,5 @@
 #include "experiments/config_reader.h"
+#include "tests/test_support.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -14,21 +15,8 @@
 namespace coverwalk {
 namespace {
 
-// The message of the InputError `fn` throws; fails the test when it throws
-// nothing (or something else).
-std::string ErrorOf(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return "";
-}
-
-bool Contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
+using coverwalk::test::Contains;
+using coverwalk::test::ErrorOf;
 
 ConfigDocument Doc(const std::string& yaml) {
   return ConfigDocument::Parse(yaml, "configs/sphere.yaml");

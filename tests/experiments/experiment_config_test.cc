@@ -12,55 +12,17 @@
 
 #include "core/errors.h"
 #include "experiments/scene_builder.h"
+#include "tests/test_support.h"
 
 namespace coverwalk {
 namespace {
 
+using coverwalk::test::Contains;
+using coverwalk::test::ErrorOf;
+using coverwalk::test::StartsWith;
+using coverwalk::test::TempDir;
+
 namespace fs = std::filesystem;
-
-// A fresh folder under the system temp dir, removed with its contents.
-class TempDir {
- public:
-  TempDir() {
-    static std::atomic<int> counter{0};
-    path_ = fs::temp_directory_path() /
-            ("coverwalk_experiment_config_test_" + std::to_string(::getpid()) +
-             "_" + std::to_string(counter++));
-    fs::create_directories(path_);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path_, ec);
-  }
-  const fs::path& path() const { return path_; }
-  // Writes `text` to `name` (sub-folders created) and returns its path.
-  std::string Write(const std::string& name, const std::string& text) const {
-    const fs::path file = path_ / name;
-    fs::create_directories(file.parent_path());
-    std::ofstream(file) << text;
-    return file.string();
-  }
-
- private:
-  fs::path path_;
-};
-
-std::string ErrorOf(const std::function<void()>& fn) {
-  try {
-    fn();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  ADD_FAILURE() << "expected an InputError";
-  return "";
-}
-
-bool StartsWith(const std::string& text, const std::string& prefix) {
-  return text.rfind(prefix, 0) == 0;
-}
-bool Contains(const std::string& text, const std::string& part) {
-  return text.find(part) != std::string::npos;
-}
 
 const char kMinimal[] =
     "structure:\n"
