@@ -6,9 +6,11 @@ pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 
 add_library(coverwalk_solvers
   clp_lp_backend.cc
+  coverage_instance.cc
   ipopt_lp_backend.cc
   lp_backend.cc
   lp_model.cc
+  walk.cc
 )
 add_library(coverwalk::solvers ALIAS coverwalk_solvers)
 target_include_directories(coverwalk_solvers PUBLIC ${PROJECT_SOURCE_DIR})
