@@ -10,6 +10,8 @@ add_library(coverwalk_solvers
   ipopt_lp_backend.cc
   lp_backend.cc
   lp_model.cc
+  postman_model.cc
+  cbc_reference.cc
   walk.cc
 )
 add_library(coverwalk::solvers ALIAS coverwalk_solvers)
