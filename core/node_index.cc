@@ -29,9 +29,11 @@ int32_t NodeIndex::Build(int32_t begin, int32_t end, int leaf_size) {
     radius_sq = std::max(radius_sq, (points_[order_[i]] - center).squaredNorm());
   }
   const int32_t id = static_cast<int32_t>(tree_.size());
-  // Round the radius up a little: the sphere must hold its points exactly.
-  tree_.push_back({center, std::sqrt(radius_sq) * (1.0 + 1e-12) + 1e-12, begin,
-                   end, -1, -1});
+  // Round the bounds up a little: they must hold their points exactly.
+  const Vec3 half_extent = (0.5 * box.Size()).array() * (1.0 + 1e-12) + 1e-12;
+  tree_.push_back({center, half_extent,
+                   std::sqrt(radius_sq) * (1.0 + 1e-12) + 1e-12, begin, end,
+                   -1, -1});
   if (end - begin <= leaf_size) return id;
   int axis = 0;
   box.Size().maxCoeff(&axis);
@@ -55,7 +57,9 @@ void NodeIndex::RadiusSearch(const Vec3& center, double radius,
   if (!(radius >= 0.0)) return;
   const double radius_sq = radius * radius;
   Visit(
-      [&](const Vec3& c, double r) { return (c - center).norm() <= radius + r; },
+      [&](const Vec3& c, double r, const Vec3& /*half_extent*/) {
+        return (c - center).norm() <= radius + r;
+      },
       [&](int32_t i, const Vec3& p) {
         if ((p - center).squaredNorm() <= radius_sq) ids->push_back(i);
       });
@@ -67,7 +71,7 @@ void NodeIndex::SegmentSearch(const Vec3& a, const Vec3& b, double radius,
   ids->clear();
   if (!(radius >= 0.0)) return;
   Visit(
-      [&](const Vec3& c, double r) {
+      [&](const Vec3& c, double r, const Vec3& /*half_extent*/) {
         return PointSegmentDistance(c, a, b) <= radius + r;
       },
       [&](int32_t i, const Vec3& p) {

@@ -1,10 +1,12 @@
-// A static bounding-sphere tree over the structure node positions.
+// A static bounding-volume tree (boxes and spheres) over the node positions.
 //
 // Built by median splits along the longest box axis down to leaves of at
-// most `leaf_size` points; every tree node keeps the smallest sphere around
-// its box centre that holds its points. Queries walk the tree with a
-// caller-supplied conservative test on those spheres, so one index serves
-// balls, capsules and the sonar's swept fan alike.
+// most `leaf_size` points; every tree node keeps the axis-aligned box of its
+// points (centre and half extents) and the smallest sphere around that
+// centre that holds them. Queries walk the tree with a caller-supplied
+// conservative test on those bounds, so one index serves balls, capsules and
+// the sonar's swept fan alike. Both bounds are padded slightly outwards so
+// that they hold their points despite rounding.
 #pragma once
 
 #include <cstdint>
@@ -19,10 +21,12 @@ class NodeIndex {
  public:
   explicit NodeIndex(std::vector<Vec3> points, int leaf_size = 16);
 
-  // Calls on_point(id, position) for every point of every leaf whose bounding sphere
-  // passes may_intersect(center, radius). may_intersect must be
-  // conservative (never false for a sphere holding a wanted point); the
-  // caller tests the points themselves. Order: tree order, not by id.
+  // Calls on_point(id, position) for every point of every leaf whose bounds
+  // pass may_intersect(center, radius, half_extent): the points of a tree
+  // node lie both in the sphere (center, radius) and in the box
+  // center +- half_extent (per axis). may_intersect must be conservative
+  // (never false for bounds holding a wanted point); the caller tests the
+  // points themselves. Order: tree order, not by id.
   template <class MayIntersect, class OnPoint>
   void Visit(MayIntersect&& may_intersect, OnPoint&& on_point) const;
 
@@ -38,7 +42,8 @@ class NodeIndex {
 
  private:
   struct TreeNode {
-    Vec3 center;
+    Vec3 center;       // centre of the box (and of the sphere)
+    Vec3 half_extent;  // box half sizes, >= 0
     double radius;
     int32_t begin, end;  // range of order_ (leaves) or of the whole subtree
     int32_t left;        // child indices; left < 0 marks a leaf
@@ -60,7 +65,9 @@ void NodeIndex::Visit(MayIntersect&& may_intersect, OnPoint&& on_point) const {
   stack[depth++] = 0;
   while (depth > 0) {
     const TreeNode& node = tree_[stack[--depth]];
-    if (!may_intersect(node.center, node.radius)) continue;
+    if (!may_intersect(node.center, node.radius, node.half_extent)) {
+      continue;
+    }
     if (node.left < 0) {
       for (int32_t i = node.begin; i < node.end; ++i) {
         on_point(order_[i], ordered_[i]);

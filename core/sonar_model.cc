@@ -138,12 +138,29 @@ void SonarModel::SweptFanPoses(const Configuration& from,
   // W}, W the fan's annular wedge, thickened by h/2 along n. In the fan
   // frame (f, l, n) at p_u a point has coordinates (alpha, beta, gamma); the
   // plane at time t is gamma = t dn, and there the point sits at
-  // e(t) = (alpha - t df, beta - t dl) from the apex. A tree sphere
-  // (c, rho) can meet V only if: its gamma range meets [0, dn] (+- h/2), and
-  // over the times T that gamma range allows, the path of e(t) (a 2-D
-  // segment) comes within rho of the disc of radius max_range and of both
-  // half-planes bounding the wedge. These are necessary conditions only: the
-  // nodes themselves are tested exactly below.
+  // e(t) = (alpha - t df, beta - t dl) from the apex.
+  //
+  // A tree node's points lie in its sphere (c, rho) and in its box
+  // c +- k (half extents k), so along a unit axis u their coordinate
+  // u.(s - p_u) is within
+  //   r(u) = min(rho, |u_x| k_x + |u_y| k_y + |u_z| k_z)
+  // of u.(c - p_u) (the box term is much the tighter for thin, flat patches
+  // of hull). With r_n, r_f, r_l, r_w1, r_w2 for u = n, f, l and the
+  // wedge-side normals w1,2 = -sin(h) f +- cos(h) l (h the half fov), a node
+  // can meet V only if
+  //   - its gamma range [gamma - r_n, gamma + r_n] meets [0, dn] (+- h/2);
+  //   - over the times T = [t0, t1] that gamma range allows (a point at
+  //     gamma_s is in the slab at t with |gamma_s - t dn| <= h/2), some point
+  //     of e(T), moved by at most the node's in-plane radius
+  //     r_p = min(rho, sqrt(r_f^2 + r_l^2)), is in W. Each condition below is
+  //     linear (or convex) in t, so it is checked at t0 and t1 or on the
+  //     2-D segment e(t0) e(t1) of the node's centre:
+  //       * alpha >= 0 (W lies in front of the apex, fov < 180 deg):
+  //         max(a0, a1) + r_f >= 0;
+  //       * both wedge sides w.e <= 0: min(w.e(t0), w.e(t1)) <= r_w;
+  //       * |e| <= max_range: dist(apex, segment) <= max_range + r_p.
+  // These are necessary conditions only: the nodes themselves are tested
+  // exactly below.
   const double dn = denom;
   const double df = frame.forward.dot(dp);
   const double dl = frame.lateral.dot(dp);
@@ -152,14 +169,22 @@ void SonarModel::SweptFanPoses(const Configuration& from,
   const double cos_h = cos_half_fov_;
   const double gamma_lo = std::min(0.0, dn) - half_thickness;
   const double gamma_hi = std::max(0.0, dn) + half_thickness;
-  auto may_intersect = [&](const Vec3& c, double rho) {
+  const Vec3 abs_n = frame.normal.cwiseAbs();
+  const Vec3 abs_f = frame.forward.cwiseAbs();
+  const Vec3 abs_l = frame.lateral.cwiseAbs();
+  const Vec3 abs_w1 =
+      (-sin_h * frame.forward + cos_h * frame.lateral).cwiseAbs();
+  const Vec3 abs_w2 =
+      (-sin_h * frame.forward - cos_h * frame.lateral).cwiseAbs();
+  auto may_intersect = [&](const Vec3& c, double rho, const Vec3& k) {
     const Vec3 d = c - pu;
     const double gamma = frame.normal.dot(d);
-    if (gamma + rho < gamma_lo || gamma - rho > gamma_hi) return false;
+    const double r_n = std::min(rho, abs_n.dot(k));
+    if (gamma + r_n < gamma_lo || gamma - r_n > gamma_hi) return false;
     double t0 = 0.0, t1 = 1.0;
     if (!parallel) {
-      const double a = (gamma - rho - half_thickness) / dn;
-      const double b = (gamma + rho + half_thickness) / dn;
+      const double a = (gamma - r_n - half_thickness) / dn;
+      const double b = (gamma + r_n + half_thickness) / dn;
       t0 = std::max(0.0, std::min(a, b));
       t1 = std::min(1.0, std::max(a, b));
       if (t0 > t1) return false;
@@ -167,11 +192,15 @@ void SonarModel::SweptFanPoses(const Configuration& from,
     const double alpha = frame.forward.dot(d), beta = frame.lateral.dot(d);
     const double a0 = alpha - t0 * df, b0 = beta - t0 * dl;
     const double a1 = alpha - t1 * df, b1 = beta - t1 * dl;
+    const double r_f = std::min(rho, abs_f.dot(k));
+    if (std::max(a0, a1) + r_f < 0.0) return false;
     // Wedge sides: -a sin h + b cos h <= 0 and -a sin h - b cos h <= 0.
-    if (std::min(-a0 * sin_h + b0 * cos_h, -a1 * sin_h + b1 * cos_h) > rho) {
+    if (std::min(-a0 * sin_h + b0 * cos_h, -a1 * sin_h + b1 * cos_h) >
+        std::min(rho, abs_w1.dot(k))) {
       return false;
     }
-    if (std::min(-a0 * sin_h - b0 * cos_h, -a1 * sin_h - b1 * cos_h) > rho) {
+    if (std::min(-a0 * sin_h - b0 * cos_h, -a1 * sin_h - b1 * cos_h) >
+        std::min(rho, abs_w2.dot(k))) {
       return false;
     }
     // Distance from the apex to the segment e(t0) e(t1) against max range.
@@ -180,7 +209,11 @@ void SonarModel::SweptFanPoses(const Configuration& from,
     double u = len_sq > 0.0 ? -(a0 * ea + b0 * eb) / len_sq : 0.0;
     u = std::clamp(u, 0.0, 1.0);
     const double qa = a0 + u * ea, qb = b0 + u * eb;
-    const double reach = r_max + rho;
+    const double r_l = std::min(rho, abs_l.dot(k));
+    // sqrt rather than std::hypot: no overflow at these magnitudes, and
+    // hypot is a slow libm call.
+    const double reach =
+        r_max + std::min(rho, std::sqrt(r_f * r_f + r_l * r_l));
     return qa * qa + qb * qb <= reach * reach;
   };
 

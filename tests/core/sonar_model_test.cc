@@ -207,8 +207,7 @@ TEST(SonarModel, CountsCandidatesRaysAndObservations) {
   EXPECT_TRUE(seen.empty());
   EXPECT_EQ(stats.arcs, 1);
   // The tree prunes the far cluster but for at most the one leaf (16
-  // nodes, NodeIndex's default) that shares a bounding sphere with the near
-  // nodes.
+  // nodes, NodeIndex's default) that shares bounds with the near nodes.
   EXPECT_GE(stats.candidates, 2);
   EXPECT_LE(stats.candidates, 2 + 16);
   EXPECT_EQ(stats.in_fan, 1);      // node 1 is outside the field of view
