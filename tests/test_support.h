@@ -9,7 +9,9 @@
 #include <fstream>
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "core/coverage_graph.h"
 #include "core/errors.h"
 
 namespace coverwalk::test {
@@ -67,6 +69,26 @@ inline bool StartsWith(const std::string& text, const std::string& prefix) {
 }
 inline bool Contains(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
+}
+
+// A graph of nodes at `positions` (pitch 0) with no arcs yet.
+inline CoverageGraph MakeGraph(const std::vector<Vec3>& positions,
+                               int32_t depot, int32_t num_targets = 0) {
+  CoverageGraph g;
+  g.num_targets = num_targets;
+  for (const Vec3& p : positions) {
+    Configuration q;
+    q.position = p;
+    g.AddNode(q);
+  }
+  g.depot = depot;
+  return g;
+}
+
+// Adds arc tail -> head (yaw 0, Euclidean cost) observing `observed`.
+inline int32_t Arc(CoverageGraph& g, int32_t tail, int32_t head,
+                   std::vector<int32_t> observed = {}) {
+  return g.AddArc(tail, head, 0.0, observed);
 }
 
 }  // namespace coverwalk::test

@@ -17,27 +17,11 @@ namespace coverwalk {
 namespace {
 
 using test::Contains;
+using test::Arc;
 using test::ErrorOf;
+using test::MakeGraph;
 
 constexpr double kTol = 1e-6;
-
-CoverageGraph MakeGraph(const std::vector<Vec3>& positions, int32_t depot,
-                        int32_t num_targets) {
-  CoverageGraph g;
-  g.num_targets = num_targets;
-  for (const Vec3& p : positions) {
-    Configuration q;
-    q.position = p;
-    g.AddNode(q);
-  }
-  g.depot = depot;
-  return g;
-}
-
-int32_t Arc(CoverageGraph& g, int32_t tail, int32_t head,
-            std::vector<int32_t> observed = {}) {
-  return g.AddArc(tail, head, 0.0, observed);
-}
 
 // A 3-4-5 triangle 0 (0,0) -> 1 (3,0) -> 2 (3,4) -> 0, cycle cost 12, with
 // the reverse arcs too; target k is seen by both arcs of side k.

@@ -18,27 +18,11 @@ namespace coverwalk {
 namespace {
 
 using test::Contains;
+using test::Arc;
 using test::ErrorOf;
+using test::MakeGraph;
 
 const double kSqrt2 = std::sqrt(2.0);
-
-CoverageGraph MakeGraph(const std::vector<Vec3>& positions, int32_t depot,
-                        int32_t num_targets = 0) {
-  CoverageGraph g;
-  g.num_targets = num_targets;
-  for (const Vec3& p : positions) {
-    Configuration q;
-    q.position = p;
-    g.AddNode(q);
-  }
-  g.depot = depot;
-  return g;
-}
-
-int32_t Arc(CoverageGraph& g, int32_t tail, int32_t head,
-            std::vector<int32_t> observed = {}) {
-  return g.AddArc(tail, head, 0.0, observed);
-}
 
 // How many times each arc occurs in `arcs`.
 std::vector<int32_t> Counts(const CoverageGraph& g,
