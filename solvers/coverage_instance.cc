@@ -414,8 +414,13 @@ void WriteCoverageInstance(const CoverageGraph &graph, std::ostream &out) {
       text.clear();
     }
   }
-  text += "coords\n";
+  // A graph read without coords has placeholder positions: writing them
+  // would turn them into real coordinates on the next read.
+  const std::string *coords = graph.FindMetadata("coords");
+  const bool positions_known = coords == nullptr || *coords != "absent";
+  if (positions_known) text += "coords\n";
   for (const Configuration &q : graph.nodes) {
+    if (!positions_known) break;
     for (int k = 0; k < 3; ++k) {
       AppendDouble(q.position[k], &text);
       text += k < 2 ? ' ' : '\n';

@@ -44,11 +44,12 @@
 // Writing: the graph is validated first (InputError if invalid), then the
 // header, the arcs (costs and coordinates printed with 17 significant
 // digits, so every finite double, -0 and subnormals included, reads back
-// bit-exact) and always a coords section from graph.nodes positions. The
-// format does not hold yaw, pitch, unobservable nodes or metadata: they are
-// not written, so a round trip keeps nodes' positions, arcs' tails, heads and
-// costs, the observation sets, depot and num_targets, and yields the single
-// metadata entry "coords" = "given".
+// bit-exact) and a coords section from graph.nodes positions, unless the
+// graph's metadata says "coords" = "absent" (it was read without coords and
+// its positions are placeholders). The format does not hold yaw, pitch,
+// unobservable nodes or other metadata: they are not written, so a round
+// trip keeps nodes' positions, arcs' tails, heads and costs, the observation
+// sets, depot and num_targets, and the "coords" entry.
 #pragma once
 
 #include <istream>

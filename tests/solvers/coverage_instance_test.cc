@@ -287,6 +287,16 @@ TEST(CoverageInstance, CoordsAbsentIsRecordedInMetadata) {
   }
 }
 
+TEST(CoverageInstance, GraphReadWithoutCoordsIsWrittenWithoutCoords) {
+  const CoverageGraph graph = Parse(kSmall);
+  const std::string text = Write(graph);
+  EXPECT_EQ(text.find("coords"), std::string::npos);
+  const CoverageGraph again = Parse(text);
+  ASSERT_NE(again.FindMetadata("coords"), nullptr);
+  EXPECT_EQ(*again.FindMetadata("coords"), "absent");
+  EXPECT_EQ(again.arcs.size(), graph.arcs.size());
+}
+
 TEST(CoverageInstance, UnsortedTargetIdsAreSortedAndDeduplicated) {
   const CoverageGraph graph = Parse(R"(coverwalk-instance 1
 nodes 2
