@@ -29,6 +29,7 @@ Scene::Scene(std::vector<ScenePart> parts) : parts_(std::move(parts)) {
                          inspect);
     if (inspect) inspected += part.mesh.num_triangles();
   }
+  num_inspected_ = static_cast<int32_t>(inspected);
   if (mesh_.empty()) {
     throw InputError("Scene: the " + std::to_string(parts_.size()) +
                      " part(s) hold no triangle; expected at least one part "

@@ -37,6 +37,8 @@ class Scene {
   const std::vector<int32_t>& triangle_part() const { return triangle_part_; }
   // 1 where the merged triangle belongs to an inspected part.
   const std::vector<uint8_t>& inspect_mask() const { return inspect_mask_; }
+  // Merged triangles that belong to inspected parts.
+  int32_t num_inspected_triangles() const { return num_inspected_; }
   Aabb Bounds() const { return mesh_.Bounds(); }
 
   const RayCaster& rays() const { return *rays_; }
@@ -47,6 +49,7 @@ class Scene {
   TriangleMesh mesh_;
   std::vector<int32_t> triangle_part_;
   std::vector<uint8_t> inspect_mask_;
+  int32_t num_inspected_ = 0;
   std::unique_ptr<RayCaster> rays_;
   std::unique_ptr<CollisionChecker> collisions_;
 };

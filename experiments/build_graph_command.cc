@@ -69,11 +69,7 @@ int RunBuildGraph(const BuildGraphArgs& args, std::ostream& out) {
   config.planner.progress = !args.quiet;
 
   BuiltScene built = BuildScene(config);
-  const int32_t triangles = [&] {
-    int32_t n = 0;
-    for (uint8_t inspected : built.scene->inspect_mask()) n += inspected;
-    return n;
-  }();
+  const int32_t triangles = built.scene->num_inspected_triangles();
   InspectionProblem problem(std::move(built.scene), std::move(built.structure),
                             config.sonar, config.vehicle, config.cspace);
   const Configuration q0 = config.start ? *config.start : problem.DefaultStart();

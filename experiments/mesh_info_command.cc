@@ -133,9 +133,7 @@ std::string FormatMeshInfo(const ExperimentConfig& config,
   for (const PartConfig& part : config.parts) {
     inspected_parts += part.role == PartRole::kInspect ? 1 : 0;
   }
-  const std::vector<uint8_t>& mask = scene.inspect_mask();
-  const int64_t inspected =
-      std::count_if(mask.begin(), mask.end(), [](uint8_t m) { return m != 0; });
+  const int64_t inspected = scene.num_inspected_triangles();
   const int64_t total = scene.mesh().num_triangles();
   const Aabb bounds = scene.Bounds();
   const Vec3 size = bounds.Size();

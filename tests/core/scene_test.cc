@@ -62,6 +62,10 @@ TEST(Scene, MergesPartsAndTagsEveryTriangleWithItsPartAndRole) {
   EXPECT_EQ(scene.mesh().num_vertices(), 8 + 4 + 8);
   ASSERT_EQ(scene.triangle_part().size(), 26u);
   ASSERT_EQ(scene.inspect_mask().size(), 26u);
+  int32_t inspected = 0;
+  for (uint8_t m : scene.inspect_mask()) inspected += m;
+  EXPECT_EQ(scene.num_inspected_triangles(), inspected);
+  EXPECT_GT(inspected, 0);
 
   int32_t merged = 0;
   for (size_t p = 0; p < original.size(); ++p) {
