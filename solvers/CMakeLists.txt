@@ -10,9 +10,15 @@ add_library(coverwalk_solvers
   ipopt_lp_backend.cc
   lp_backend.cc
   lp_model.cc
+  postman_heuristics.cc
   postman_model.cc
+  postman_presolve.cc
   cbc_reference.cc
   walk.cc
+  branch_and_cut.cc
+  connectivity_separator.cc
+  postman_mip.cc
+  postman_solver.cc
 )
 add_library(coverwalk::solvers ALIAS coverwalk_solvers)
 target_include_directories(coverwalk_solvers PUBLIC ${PROJECT_SOURCE_DIR})

@@ -1,0 +1,1078 @@
+#include "solvers/branch_and_cut.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <queue>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "core/check.h"
+#include "core/errors.h"
+
+namespace coverwalk {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+// A closed search, or a gap at most this (relative), is reported optimal.
+constexpr double kOptimalityGap = 1e-6;
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// A column bound set by branching (applied on top of the root bounds).
+struct BoundChange {
+  int32_t col = -1;
+  double lo = -kInf;
+  double hi = kInf;
+};
+
+struct Node {
+  int64_t id = 0;
+  int32_t depth = 0;
+  double bound = -kInf;  // lower bound inherited from the parent
+  std::vector<BoundChange> changes;  // sorted by col, one entry per col
+  // Pseudocost bookkeeping: the branching that created the node.
+  int32_t branched_col = -1;
+  bool branched_up = false;
+  double branched_fraction = 0.0;  // distance moved (f or 1 - f)
+};
+
+struct NodeOrder {
+  bool operator()(const Node* a, const Node* b) const {
+    if (a->bound != b->bound) return a->bound > b->bound;  // min-heap
+    return a->id > b->id;
+  }
+};
+
+struct PoolCut {
+  LpRow row;
+  bool in_lp = false;
+};
+
+uint64_t HashRow(const LpRow& row) {
+  uint64_t h = 1469598103934665603ull;
+  auto mix = [&h](uint64_t v) {
+    h ^= v;
+    h *= 1099511628211ull;
+  };
+  auto bits = [](double d) {
+    uint64_t u;
+    std::memcpy(&u, &d, sizeof u);
+    return u;
+  };
+  mix(bits(row.lo));
+  mix(bits(row.hi));
+  for (const LpTerm& t : row.terms) {
+    mix(static_cast<uint64_t>(t.index));
+    mix(bits(t.value));
+  }
+  return h;
+}
+
+bool SameRow(const LpRow& a, const LpRow& b) {
+  if (a.lo != b.lo || a.hi != b.hi || a.terms.size() != b.terms.size()) {
+    return false;
+  }
+  for (size_t k = 0; k < a.terms.size(); ++k) {
+    if (a.terms[k].index != b.terms[k].index ||
+        a.terms[k].value != b.terms[k].value) {
+      return false;
+    }
+  }
+  return true;
+}
+
+double RowActivity(const LpRow& row, std::span<const double> x) {
+  double sum = 0.0;
+  for (const LpTerm& t : row.terms) sum += t.value * x[t.index];
+  return sum;
+}
+
+// How far x is outside [lo, hi] of the row (0 when inside).
+double RowViolation(const LpRow& row, std::span<const double> x) {
+  const double a = RowActivity(row, x);
+  return std::max({0.0, row.lo - a, a - row.hi});
+}
+
+std::string FormatValue(double v) {
+  if (!std::isfinite(v)) return v > 0 ? "inf" : "-inf";
+  std::ostringstream out;
+  out.precision(10);
+  out << v;
+  return out.str();
+}
+
+}  // namespace
+
+double SafeLpDualBound(const LpModel& model, const LpResult& result,
+                       double dual_tolerance) {
+  const double fallback =
+      result.objective - 1e-6 * std::max(1.0, std::abs(result.objective));
+  double bound = 0.0;
+  for (int32_t i = 0; i < model.num_rows(); ++i) {
+    const double y = result.row_duals[static_cast<size_t>(i)];
+    if (std::abs(y) <= dual_tolerance) continue;
+    const double b = y > 0 ? model.row_lo(i) : model.row_hi(i);
+    if (!std::isfinite(b)) return fallback;
+    bound += y * b;
+  }
+  for (int32_t j = 0; j < model.num_cols(); ++j) {
+    const double d = result.reduced_costs[static_cast<size_t>(j)];
+    if (std::abs(d) <= dual_tolerance) continue;
+    const double b = d > 0 ? model.col_lo(j) : model.col_hi(j);
+    if (!std::isfinite(b)) return fallback;
+    bound += d * b;
+  }
+  if (!std::isfinite(bound)) return fallback;
+  // D(y) never exceeds the primal objective of an optimal pair by more than
+  // round-off; keep the smaller so a noisy dual cannot overstate the bound.
+  return std::min(bound, result.objective);
+}
+
+bool BranchAndCutOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& what) {
+    if (error != nullptr) *error = "BranchAndCutOptions: " + what;
+    return false;
+  };
+  if (!(time_limit_seconds > 0.0)) {
+    return fail("time_limit_seconds = " + FormatValue(time_limit_seconds) +
+                " must be > 0 (infinity = no limit)");
+  }
+  if (node_limit < 1) {
+    return fail("node_limit = " + std::to_string(node_limit) +
+                " must be >= 1");
+  }
+  if (!(relative_gap >= 0.0 && relative_gap < 1.0)) {
+    return fail("relative_gap = " + FormatValue(relative_gap) +
+                " must be in [0, 1)");
+  }
+  if (!(absolute_gap >= 0.0) || !std::isfinite(absolute_gap)) {
+    return fail("absolute_gap = " + FormatValue(absolute_gap) +
+                " must be finite and >= 0");
+  }
+  if (!(integrality_tolerance > 0.0 && integrality_tolerance <= 0.1)) {
+    return fail("integrality_tolerance = " +
+                FormatValue(integrality_tolerance) + " must be in (0, 0.1]");
+  }
+  if (!(cut_violation_tolerance > 0.0 && cut_violation_tolerance <= 0.1)) {
+    return fail("cut_violation_tolerance = " +
+                FormatValue(cut_violation_tolerance) +
+                " must be in (0, 0.1]");
+  }
+  if (max_cut_rounds_root < 0 || max_cut_rounds_node < 0) {
+    return fail("max_cut_rounds_root and max_cut_rounds_node must be >= 0");
+  }
+  if (!(tailing_off_relative_gain >= 0.0) ||
+      !std::isfinite(tailing_off_relative_gain)) {
+    return fail("tailing_off_relative_gain = " +
+                FormatValue(tailing_off_relative_gain) +
+                " must be finite and >= 0");
+  }
+  if (tailing_off_rounds < 1) {
+    return fail("tailing_off_rounds = " + std::to_string(tailing_off_rounds) +
+                " must be >= 1");
+  }
+  if (cut_age_limit < 1) {
+    return fail("cut_age_limit = " + std::to_string(cut_age_limit) +
+                " must be >= 1");
+  }
+  if (heuristic_frequency < 1) {
+    return fail("heuristic_frequency = " +
+                std::to_string(heuristic_frequency) + " must be >= 1");
+  }
+  if (std::isnan(known_lower_bound) || known_lower_bound == kInf) {
+    return fail("known_lower_bound = " + FormatValue(known_lower_bound) +
+                " must be a number < infinity");
+  }
+  if (verbosity < 0 || verbosity > 2) {
+    return fail("verbosity = " + std::to_string(verbosity) +
+                " must be in [0, 2]");
+  }
+  if (!(log_interval_seconds > 0.0)) {
+    return fail("log_interval_seconds = " +
+                FormatValue(log_interval_seconds) + " must be > 0");
+  }
+  return true;
+}
+
+const char* BranchAndCutStatusName(BranchAndCutStatus status) {
+  switch (status) {
+    case BranchAndCutStatus::kOptimal:
+      return "optimal";
+    case BranchAndCutStatus::kGapReached:
+      return "gap reached";
+    case BranchAndCutStatus::kTimeLimit:
+      return "time limit";
+    case BranchAndCutStatus::kNodeLimit:
+      return "node limit";
+    case BranchAndCutStatus::kInfeasible:
+      return "infeasible";
+    case BranchAndCutStatus::kLpFailures:
+      return "LP failures";
+  }
+  return "unknown";
+}
+
+std::string BranchAndCutResult::BriefReport() const {
+  std::ostringstream out;
+  out.precision(8);
+  out << BranchAndCutStatusName(status);
+  if (has_solution) out << ", objective " << objective;
+  out << ", bound " << FormatValue(bound);
+  if (has_solution && std::isfinite(gap)) {
+    out.precision(3);
+    out << ", gap " << 100.0 * gap << "%";
+  }
+  out.precision(4);
+  out << ", " << nodes << " nodes, " << cuts_added << " cuts, " << lp_solves
+      << " LPs, " << seconds << " s";
+  return out.str();
+}
+
+std::string BranchAndCutResult::FullReport() const {
+  std::ostringstream out;
+  out.precision(6);
+  out << "branch-and-cut: " << BriefReport() << "\n";
+  if (!message.empty()) out << "  " << message << "\n";
+  out << "  root LP bound " << FormatValue(root_lp_bound)
+      << ", root bound after cuts " << FormatValue(root_bound) << "\n";
+  out << "  nodes " << nodes << " (open " << open_nodes << ", max depth "
+      << max_depth << "), LPs " << lp_solves << " (" << lp_iterations
+      << " iterations, " << lp_failures << " failures)\n";
+  out << "  cuts: " << cut_rounds << " rounds, " << cuts_added
+      << " separated, " << cuts_from_pool << " from the pool, "
+      << cuts_removed << " aged out; " << lazy_rejections
+      << " integral points rejected\n";
+  out << "  heuristics: " << heuristic_calls << " calls, "
+      << heuristic_solutions << " improving; " << incumbent_updates
+      << " incumbent updates; " << columns_fixed
+      << " bounds tightened by reduced costs\n";
+  out << "  time " << seconds << " s: LP " << lp_seconds << " s, separation "
+      << separation_seconds << " s, heuristics " << heuristic_seconds
+      << " s\n";
+  return out.str();
+}
+
+BranchAndCutCallbacks::~BranchAndCutCallbacks() = default;
+
+bool BranchAndCutCallbacks::CheckIntegral(std::span<const double> x,
+                                          std::vector<double>* solution,
+                                          std::vector<LpRow>* /*cuts*/) {
+  solution->assign(x.begin(), x.end());
+  return true;
+}
+
+void BranchAndCutCallbacks::SeparateFractional(std::span<const double>,
+                                               std::vector<LpRow>*) {}
+
+bool BranchAndCutCallbacks::Heuristic(std::span<const double>,
+                                      std::vector<double>*) {
+  return false;
+}
+
+// ---------------------------------------------------------------------------
+
+class BranchAndCut::Impl {
+ public:
+  Impl(MixedIntegerProblem problem, LpBackend* backend,
+       BranchAndCutCallbacks* callbacks, const BranchAndCutOptions& options);
+
+  void SetIncumbent(std::span<const double> solution);
+  BranchAndCutResult Solve();
+
+ private:
+  enum class NodeOutcome { kPruned, kBranched, kFailed };
+
+  int32_t n() const { return problem_.lp.num_cols(); }
+  double Cutoff() const;  // prune nodes whose bound is at or above this
+  double RoundBound(double bound) const;
+  bool LimitReached();
+  void ApplyBounds(const Node& node, bool* feasible);
+  NodeOutcome ProcessNode(Node* node, std::vector<Node*>* children);
+  bool IsIntegral(std::span<const double> x) const;
+  // Checks `solution` against the original LP and integrality; returns an
+  // empty string when feasible, else what is violated.
+  std::string Infeasibility(std::span<const double> solution) const;
+  void OfferSolution(std::span<const double> solution, bool from_heuristic);
+  void RunHeuristic(std::span<const double> x);
+  int32_t AddCuts(std::vector<LpRow>* cuts, std::span<const double> x);
+  int32_t ReaddPoolCuts(std::span<const double> x);
+  void AgeCuts(const LpResult& lp);
+  void ReducedCostFixing();
+  int32_t SelectBranchColumn(std::span<const double> x) const;
+  void UpdatePseudocost(const Node& node, double bound);
+  double GlobalBound() const;
+  void Log(bool force, const char* event);
+  // True (and the bound remembered) when a node of this bound is pruned.
+  bool PrunedByBound(double bound);
+
+  MixedIntegerProblem problem_;
+  LpBackend* backend_;
+  BranchAndCutCallbacks* callbacks_;
+  BranchAndCutCallbacks default_callbacks_;
+  BranchAndCutOptions options_;
+  bool solved_ = false;
+
+  std::vector<double> root_lo_, root_hi_;  // tightened by RC fixing
+  std::vector<double> cur_lo_, cur_hi_;    // as loaded in the backend
+  std::vector<int32_t> dirty_;  // columns whose current bounds != root
+  std::vector<uint8_t> is_dirty_;
+  std::vector<std::vector<int32_t>> implied_by_up_;   // b -> c (b=1 => c>=1)
+  std::vector<std::vector<int32_t>> implied_by_down_;  // c -> b (c=0 => b=0)
+  bool integral_objective_ = false;
+
+  int32_t base_rows_ = 0;
+  std::vector<PoolCut> pool_;
+  std::unordered_multimap<uint64_t, int32_t> pool_index_;
+  std::vector<int32_t> lp_row_cut_;  // LP row - base_rows_ -> pool id
+  std::vector<int32_t> lp_row_age_;
+
+  std::vector<double> pc_sum_[2];
+  std::vector<int32_t> pc_count_[2];
+  double pc_total_sum_ = 0.0;
+  int64_t pc_total_count_ = 0;
+
+  // Root LP data for reduced-cost fixing.
+  bool have_root_ = false;
+  double root_bound_ = -kInf;
+  std::vector<double> root_x_, root_d_;
+
+  std::priority_queue<Node*, std::vector<Node*>, NodeOrder> open_;
+  std::vector<std::unique_ptr<Node>> node_store_;
+  double current_bound_ = kInf;  // bound of the node in process
+  int64_t next_node_id_ = 0;
+
+  BranchAndCutResult result_;
+  bool incomplete_ = false;  // nodes dropped without a bound
+  // Lowest bound of a node dropped after an LP failure, and of a node pruned
+  // by the cutoff tolerance below the incumbent: both stay in the bound.
+  double dropped_min_ = kInf;
+  double cutoff_pruned_min_ = kInf;
+  Clock::time_point start_;
+  double last_log_ = -kInf;
+};
+
+BranchAndCut::Impl::Impl(MixedIntegerProblem problem, LpBackend* backend,
+                         BranchAndCutCallbacks* callbacks,
+                         const BranchAndCutOptions& options)
+    : problem_(std::move(problem)),
+      backend_(backend),
+      callbacks_(callbacks != nullptr ? callbacks : &default_callbacks_),
+      options_(options) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw InputError(error);
+  if (backend_ == nullptr) throw InputError("BranchAndCut: no LP backend");
+  const size_t cols = static_cast<size_t>(problem_.lp.num_cols());
+  if (cols == 0) throw InputError("BranchAndCut: the problem has no columns");
+  if (problem_.integer.size() != cols) {
+    throw InputError("BranchAndCut: integer has " +
+                     std::to_string(problem_.integer.size()) +
+                     " entries for " + std::to_string(cols) + " columns");
+  }
+  if (problem_.branch_priority.empty()) {
+    problem_.branch_priority.assign(cols, 0);
+  }
+  if (problem_.branch_priority.size() != cols) {
+    throw InputError("BranchAndCut: branch_priority has " +
+                     std::to_string(problem_.branch_priority.size()) +
+                     " entries for " + std::to_string(cols) + " columns");
+  }
+  implied_by_up_.resize(cols);
+  implied_by_down_.resize(cols);
+  for (const auto& [b, c] : problem_.implications) {
+    if (b < 0 || c < 0 || static_cast<size_t>(b) >= cols ||
+        static_cast<size_t>(c) >= cols || b == c) {
+      throw InputError("BranchAndCut: implication (" + std::to_string(b) +
+                       ", " + std::to_string(c) + ") names a bad column");
+    }
+    if (!problem_.integer[b] || problem_.lp.col_lo(b) < 0.0 ||
+        problem_.lp.col_hi(b) > 1.0 || !problem_.integer[c] ||
+        problem_.lp.col_lo(c) < 0.0) {
+      throw InputError("BranchAndCut: implication (" + std::to_string(b) +
+                       ", " + std::to_string(c) +
+                       ") needs a binary first and an integer >= 0 second "
+                       "column");
+    }
+    implied_by_up_[b].push_back(c);
+    implied_by_down_[c].push_back(b);
+  }
+  integral_objective_ = true;
+  for (int32_t j = 0; j < problem_.lp.num_cols(); ++j) {
+    const double c = problem_.lp.cost(j);
+    if (c == 0.0) continue;
+    if (!problem_.integer[j] || c != std::round(c)) {
+      integral_objective_ = false;
+      break;
+    }
+  }
+  root_lo_ = problem_.lp.col_lo();
+  root_hi_ = problem_.lp.col_hi();
+  for (int d = 0; d < 2; ++d) {
+    pc_sum_[d].assign(cols, 0.0);
+    pc_count_[d].assign(cols, 0);
+  }
+  is_dirty_.assign(cols, 0);
+  base_rows_ = problem_.lp.num_rows();
+}
+
+double BranchAndCut::Impl::Cutoff() const {
+  if (!result_.has_solution) return kInf;
+  const double u = result_.objective;
+  const double tol = std::max(
+      {options_.absolute_gap, options_.relative_gap * std::abs(u), 1e-9});
+  return u - tol;
+}
+
+bool BranchAndCut::Impl::PrunedByBound(double bound) {
+  if (bound < Cutoff()) return false;
+  if (bound < result_.objective) {
+    cutoff_pruned_min_ = std::min(cutoff_pruned_min_, bound);
+  }
+  return true;
+}
+
+double BranchAndCut::Impl::RoundBound(double bound) const {
+  if (!integral_objective_ || !std::isfinite(bound)) return bound;
+  return std::ceil(bound - 1e-6);
+}
+
+bool BranchAndCut::Impl::IsIntegral(std::span<const double> x) const {
+  for (int32_t j = 0; j < n(); ++j) {
+    if (!problem_.integer[j]) continue;
+    if (std::abs(x[j] - std::round(x[j])) > options_.integrality_tolerance) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::string BranchAndCut::Impl::Infeasibility(
+    std::span<const double> solution) const {
+  constexpr double kTol = 1e-6;
+  const LpModel& lp = problem_.lp;
+  if (static_cast<int32_t>(solution.size()) != n()) {
+    return "the solution has " + std::to_string(solution.size()) +
+           " entries for " + std::to_string(n()) + " columns";
+  }
+  for (int32_t j = 0; j < n(); ++j) {
+    const double v = solution[j];
+    const double scale = std::max(1.0, std::abs(v));
+    if (!std::isfinite(v) || v < lp.col_lo(j) - kTol * scale ||
+        v > lp.col_hi(j) + kTol * scale) {
+      return "column " + std::to_string(j) + " = " + FormatValue(v) +
+             " is outside [" + FormatValue(lp.col_lo(j)) + ", " +
+             FormatValue(lp.col_hi(j)) + "]";
+    }
+    if (problem_.integer[j] && std::abs(v - std::round(v)) > kTol) {
+      return "integer column " + std::to_string(j) + " = " + FormatValue(v);
+    }
+  }
+  const std::vector<double> activity = lp.RowActivity(solution);
+  for (int32_t i = 0; i < lp.num_rows(); ++i) {
+    const double a = activity[static_cast<size_t>(i)];
+    const double scale = std::max(1.0, std::abs(a));
+    if (a < lp.row_lo(i) - kTol * scale || a > lp.row_hi(i) + kTol * scale) {
+      return "row " + std::to_string(i) + " activity " + FormatValue(a) +
+             " is outside [" + FormatValue(lp.row_lo(i)) + ", " +
+             FormatValue(lp.row_hi(i)) + "]";
+    }
+  }
+  return "";
+}
+
+void BranchAndCut::Impl::SetIncumbent(std::span<const double> solution) {
+  const std::string why = Infeasibility(solution);
+  if (!why.empty()) {
+    throw InputError("BranchAndCut::SetIncumbent: infeasible solution: " +
+                     why);
+  }
+  std::vector<double> rounded(solution.begin(), solution.end());
+  for (int32_t j = 0; j < n(); ++j) {
+    if (problem_.integer[j]) rounded[j] = std::round(rounded[j]);
+  }
+  const double objective = problem_.lp.Objective(rounded);
+  if (!result_.has_solution || objective < result_.objective) {
+    result_.has_solution = true;
+    result_.solution = std::move(rounded);
+    result_.objective = objective;
+  }
+}
+
+void BranchAndCut::Impl::OfferSolution(std::span<const double> solution,
+                                       bool from_heuristic) {
+  const std::string why = Infeasibility(solution);
+  CW_CHECK(why.empty(),
+           ("BranchAndCut: a callback returned an infeasible solution: " + why)
+               .c_str());
+  std::vector<double> rounded(solution.begin(), solution.end());
+  for (int32_t j = 0; j < n(); ++j) {
+    if (problem_.integer[j]) rounded[j] = std::round(rounded[j]);
+  }
+  const double objective = problem_.lp.Objective(rounded);
+  if (result_.has_solution &&
+      objective >= result_.objective - 1e-9 * std::max(1.0, objective)) {
+    return;
+  }
+  result_.has_solution = true;
+  result_.solution = std::move(rounded);
+  result_.objective = objective;
+  ++result_.incumbent_updates;
+  if (from_heuristic) ++result_.heuristic_solutions;
+  Log(true, from_heuristic ? "heuristic" : "integral");
+  ReducedCostFixing();
+}
+
+void BranchAndCut::Impl::RunHeuristic(std::span<const double> x) {
+  const auto start = Clock::now();
+  std::vector<double> solution;
+  ++result_.heuristic_calls;
+  const bool found = callbacks_->Heuristic(x, &solution);
+  result_.heuristic_seconds += SecondsSince(start);
+  if (found) OfferSolution(solution, true);
+}
+
+void BranchAndCut::Impl::ReducedCostFixing() {
+  if (!options_.reduced_cost_fixing || !have_root_ || !result_.has_solution) {
+    return;
+  }
+  const double slack = result_.objective - root_bound_;
+  if (!(slack >= 0.0) || !std::isfinite(slack)) return;
+  std::vector<int32_t> cols;
+  std::vector<double> lo, hi;
+  for (int32_t j = 0; j < n(); ++j) {
+    if (!problem_.integer[j]) continue;
+    const double d = root_d_[static_cast<size_t>(j)];
+    if (std::abs(d) <= 1e-7) continue;
+    const double reach = std::floor(slack / std::abs(d) + 1e-6);
+    double new_lo = root_lo_[j], new_hi = root_hi_[j];
+    if (d > 0 && std::isfinite(root_lo_[j]) &&
+        std::abs(root_x_[j] - root_lo_[j]) <= 1e-6) {
+      new_hi = std::min(new_hi, root_lo_[j] + reach);
+    } else if (d < 0 && std::isfinite(root_hi_[j]) &&
+               std::abs(root_x_[j] - root_hi_[j]) <= 1e-6) {
+      new_lo = std::max(new_lo, root_hi_[j] - reach);
+    } else {
+      continue;
+    }
+    if (new_lo == root_lo_[j] && new_hi == root_hi_[j]) continue;
+    root_lo_[j] = new_lo;
+    root_hi_[j] = new_hi;
+    ++result_.columns_fixed;
+    if (!is_dirty_[j]) {
+      cols.push_back(j);
+      lo.push_back(new_lo);
+      hi.push_back(new_hi);
+      cur_lo_[j] = new_lo;
+      cur_hi_[j] = new_hi;
+    }
+  }
+  if (!cols.empty()) backend_->SetColumnBounds(cols, lo, hi);
+}
+
+void BranchAndCut::Impl::ApplyBounds(const Node& node, bool* feasible) {
+  *feasible = true;
+  std::vector<int32_t> cols;
+  std::vector<double> lo, hi;
+  auto set = [&](int32_t j, double l, double h) {
+    if (l > h) {
+      *feasible = false;
+      h = l;  // keep the backend's bounds valid; the node is pruned anyway
+    }
+    if (cur_lo_[j] != l || cur_hi_[j] != h) {
+      cols.push_back(j);
+      lo.push_back(l);
+      hi.push_back(h);
+      cur_lo_[j] = l;
+      cur_hi_[j] = h;
+    }
+  };
+  // Reset columns the node does not change.
+  std::vector<int32_t> still_dirty;
+  size_t k = 0;
+  std::vector<int32_t> sorted_dirty = dirty_;
+  std::sort(sorted_dirty.begin(), sorted_dirty.end());
+  for (const int32_t j : sorted_dirty) {
+    while (k < node.changes.size() && node.changes[k].col < j) ++k;
+    if (k < node.changes.size() && node.changes[k].col == j) continue;
+    set(j, root_lo_[j], root_hi_[j]);
+    is_dirty_[j] = 0;
+  }
+  dirty_.clear();
+  for (const BoundChange& c : node.changes) {
+    set(c.col, std::max(root_lo_[c.col], c.lo),
+        std::min(root_hi_[c.col], c.hi));
+    is_dirty_[c.col] = 1;
+    dirty_.push_back(c.col);
+  }
+  if (!cols.empty()) backend_->SetColumnBounds(cols, lo, hi);
+}
+
+int32_t BranchAndCut::Impl::AddCuts(std::vector<LpRow>* cuts,
+                                    std::span<const double> x) {
+  std::vector<LpRow> rows;
+  for (LpRow& cut : *cuts) {
+    LpRow row = internal::ValidatedLpRow("BranchAndCut: cut", 0, cut, n());
+    if (RowViolation(row, x) <= options_.cut_violation_tolerance) continue;
+    const uint64_t h = HashRow(row);
+    int32_t id = -1;
+    auto [begin, end] = pool_index_.equal_range(h);
+    for (auto it = begin; it != end; ++it) {
+      if (SameRow(pool_[static_cast<size_t>(it->second)].row, row)) {
+        id = it->second;
+        break;
+      }
+    }
+    if (id >= 0 && pool_[static_cast<size_t>(id)].in_lp) continue;
+    if (id < 0) {
+      id = static_cast<int32_t>(pool_.size());
+      pool_.push_back({row, false});
+      pool_index_.emplace(h, id);
+      ++result_.cuts_added;
+    } else {
+      ++result_.cuts_from_pool;
+    }
+    pool_[static_cast<size_t>(id)].in_lp = true;
+    lp_row_cut_.push_back(id);
+    lp_row_age_.push_back(0);
+    rows.push_back(std::move(row));
+  }
+  cuts->clear();
+  if (!rows.empty()) backend_->AddRows(rows);
+  return static_cast<int32_t>(rows.size());
+}
+
+int32_t BranchAndCut::Impl::ReaddPoolCuts(std::span<const double> x) {
+  std::vector<LpRow> rows;
+  for (size_t id = 0; id < pool_.size(); ++id) {
+    PoolCut& cut = pool_[id];
+    if (cut.in_lp) continue;
+    if (RowViolation(cut.row, x) <= options_.cut_violation_tolerance) {
+      continue;
+    }
+    cut.in_lp = true;
+    lp_row_cut_.push_back(static_cast<int32_t>(id));
+    lp_row_age_.push_back(0);
+    rows.push_back(cut.row);
+    ++result_.cuts_from_pool;
+  }
+  if (!rows.empty()) backend_->AddRows(rows);
+  return static_cast<int32_t>(rows.size());
+}
+
+void BranchAndCut::Impl::AgeCuts(const LpResult& lp) {
+  std::vector<int32_t> remove;
+  const LpModel& model = backend_->model();
+  for (size_t k = 0; k < lp_row_cut_.size(); ++k) {
+    const int32_t row = base_rows_ + static_cast<int32_t>(k);
+    const double a = lp.row_activity[static_cast<size_t>(row)];
+    const double tol = 1e-6 * std::max(1.0, std::abs(a));
+    const bool tight = std::abs(a - model.row_lo(row)) <= tol ||
+                       std::abs(a - model.row_hi(row)) <= tol ||
+                       std::abs(lp.row_duals[static_cast<size_t>(row)]) > 1e-9;
+    lp_row_age_[k] = tight ? 0 : lp_row_age_[k] + 1;
+    if (lp_row_age_[k] >= options_.cut_age_limit) remove.push_back(row);
+  }
+  if (remove.empty()) return;
+  std::vector<int32_t> keep_cut, keep_age;
+  size_t r = 0;
+  for (size_t k = 0; k < lp_row_cut_.size(); ++k) {
+    const int32_t row = base_rows_ + static_cast<int32_t>(k);
+    if (r < remove.size() && remove[r] == row) {
+      pool_[static_cast<size_t>(lp_row_cut_[k])].in_lp = false;
+      ++r;
+      continue;
+    }
+    keep_cut.push_back(lp_row_cut_[k]);
+    keep_age.push_back(lp_row_age_[k]);
+  }
+  lp_row_cut_ = std::move(keep_cut);
+  lp_row_age_ = std::move(keep_age);
+  backend_->RemoveRows(remove);
+  result_.cuts_removed += static_cast<int64_t>(remove.size());
+}
+
+int32_t BranchAndCut::Impl::SelectBranchColumn(
+    std::span<const double> x) const {
+  int32_t best = -1;
+  int32_t best_class = std::numeric_limits<int32_t>::min();
+  double best_score = -1.0;
+  const double avg =
+      pc_total_count_ > 0 ? pc_total_sum_ / pc_total_count_ : 1.0;
+  for (int32_t j = 0; j < n(); ++j) {
+    if (!problem_.integer[j]) continue;
+    const double f = x[j] - std::floor(x[j]);
+    if (f <= options_.integrality_tolerance ||
+        f >= 1.0 - options_.integrality_tolerance) {
+      continue;
+    }
+    const int32_t cls = problem_.branch_priority[j];
+    if (cls < best_class) continue;
+    const double down_pc =
+        pc_count_[0][j] > 0 ? pc_sum_[0][j] / pc_count_[0][j] : avg;
+    const double up_pc =
+        pc_count_[1][j] > 0 ? pc_sum_[1][j] / pc_count_[1][j] : avg;
+    const double down = std::max(down_pc * f, 1e-6);
+    const double up = std::max(up_pc * (1.0 - f), 1e-6);
+    const double score = down * up;
+    if (cls > best_class || score > best_score) {
+      best = j;
+      best_class = cls;
+      best_score = score;
+    }
+  }
+  return best;
+}
+
+void BranchAndCut::Impl::UpdatePseudocost(const Node& node, double bound) {
+  if (node.branched_col < 0 || !std::isfinite(bound) ||
+      !std::isfinite(node.bound) || node.branched_fraction <= 0.0) {
+    return;
+  }
+  const double gain =
+      std::max(0.0, bound - node.bound) / node.branched_fraction;
+  const int d = node.branched_up ? 1 : 0;
+  pc_sum_[d][node.branched_col] += gain;
+  ++pc_count_[d][node.branched_col];
+  pc_total_sum_ += gain;
+  ++pc_total_count_;
+}
+
+double BranchAndCut::Impl::GlobalBound() const {
+  double bound = std::min({current_bound_, dropped_min_, cutoff_pruned_min_});
+  if (!open_.empty()) bound = std::min(bound, open_.top()->bound);
+  if (result_.has_solution) bound = std::min(bound, result_.objective);
+  return std::max(bound, options_.known_lower_bound);
+}
+
+void BranchAndCut::Impl::Log(bool force, const char* event) {
+  if (options_.verbosity < 1) return;
+  const double t = SecondsSince(start_);
+  if (!force && t - last_log_ < options_.log_interval_seconds) return;
+  last_log_ = t;
+  const double bound = GlobalBound();
+  std::fprintf(stderr,
+               "[%s] %-10s nodes %lld open %lld incumbent %s bound %s",
+               problem_.name.c_str(), event,
+               static_cast<long long>(result_.nodes),
+               static_cast<long long>(open_.size()),
+               result_.has_solution ? FormatValue(result_.objective).c_str()
+                                    : "-",
+               FormatValue(bound).c_str());
+  if (result_.has_solution && std::isfinite(bound)) {
+    std::fprintf(stderr, " gap %.3f%%",
+                 100.0 * (result_.objective - bound) /
+                     std::max(std::abs(result_.objective), 1e-9));
+  }
+  std::fprintf(stderr, " cuts %lld lps %lld time %.2f s\n",
+               static_cast<long long>(result_.cuts_added),
+               static_cast<long long>(result_.lp_solves), t);
+}
+
+bool BranchAndCut::Impl::LimitReached() {
+  if (SecondsSince(start_) >= options_.time_limit_seconds) {
+    result_.status = BranchAndCutStatus::kTimeLimit;
+    return true;
+  }
+  if (result_.nodes >= options_.node_limit) {
+    result_.status = BranchAndCutStatus::kNodeLimit;
+    return true;
+  }
+  if (result_.has_solution) {
+    const double u = result_.objective;
+    const double l = GlobalBound();
+    if (u - l <= options_.absolute_gap ||
+        (u - l) / std::max(std::abs(u), 1e-9) <= options_.relative_gap) {
+      result_.status = (u - l) <= kOptimalityGap * std::max(1.0, std::abs(u))
+                           ? BranchAndCutStatus::kOptimal
+                           : BranchAndCutStatus::kGapReached;
+      return true;
+    }
+  }
+  return false;
+}
+
+BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
+    Node* node, std::vector<Node*>* children) {
+  children->clear();
+  ++result_.nodes;
+  result_.max_depth = std::max<int64_t>(result_.max_depth, node->depth);
+  const bool root = node->depth == 0 && result_.nodes == 1;
+  bool feasible = true;
+  ApplyBounds(*node, &feasible);
+  if (!feasible) return NodeOutcome::kPruned;
+
+  const int32_t max_rounds =
+      root ? options_.max_cut_rounds_root : options_.max_cut_rounds_node;
+  int32_t rounds = 0;
+  std::vector<double> bound_history;
+  std::vector<LpRow> cuts;
+  std::vector<double> solution;
+  LpResult lp;
+  double bound = node->bound;
+  bool first_solve = true;
+  while (true) {
+    if (SecondsSince(start_) >= options_.time_limit_seconds) {
+      // Leave the node open with what is known.
+      node->bound = std::max(node->bound, bound);
+      return NodeOutcome::kFailed;
+    }
+    lp = backend_->Solve();
+    ++result_.lp_solves;
+    result_.lp_iterations += lp.iterations;
+    result_.lp_seconds += lp.seconds;
+    if (lp.status == LpStatus::kInfeasible) return NodeOutcome::kPruned;
+    if (!lp.optimal()) {
+      ++result_.lp_failures;
+      incomplete_ = true;
+      dropped_min_ = std::min(dropped_min_, std::max(node->bound, bound));
+      if (options_.verbosity >= 1) {
+        std::fprintf(stderr, "[%s] LP failure at node %lld: %s\n",
+                     problem_.name.c_str(),
+                     static_cast<long long>(node->id),
+                     lp.BriefReport().c_str());
+      }
+      return NodeOutcome::kPruned;
+    }
+    AgeCuts(lp);
+    const double lp_bound = RoundBound(SafeLpDualBound(
+        backend_->model(), lp, 10.0 * backend_->options().dual_tolerance));
+    bound = std::max(node->bound, lp_bound);
+    if (first_solve) {
+      UpdatePseudocost(*node, lp_bound);
+      if (root) result_.root_lp_bound = lp_bound;
+      first_solve = false;
+    }
+    current_bound_ = bound;
+    if (PrunedByBound(bound)) return NodeOutcome::kPruned;
+
+    if (IsIntegral(lp.x)) {
+      std::vector<double> x = lp.x;
+      for (int32_t j = 0; j < n(); ++j) {
+        if (problem_.integer[j]) x[j] = std::round(x[j]);
+      }
+      const auto sep_start = Clock::now();
+      cuts.clear();
+      solution.clear();
+      const bool accepted = callbacks_->CheckIntegral(x, &solution, &cuts);
+      result_.separation_seconds += SecondsSince(sep_start);
+      if (accepted) {
+        OfferSolution(solution, false);
+        if (root) {
+          result_.root_bound = bound;
+        }
+        return NodeOutcome::kPruned;
+      }
+      ++result_.lazy_rejections;
+      ++result_.cut_rounds;
+      // Cuts must cut off the LP point (the integral x is within tolerance
+      // of it).
+      const int32_t added = AddCuts(&cuts, lp.x) + ReaddPoolCuts(lp.x);
+      CW_CHECK(added > 0,
+               "BranchAndCut: CheckIntegral rejected an integral point "
+               "without a violated cut");
+      continue;
+    }
+
+    if (root || result_.nodes % options_.heuristic_frequency == 0) {
+      RunHeuristic(lp.x);
+      if (PrunedByBound(bound)) return NodeOutcome::kPruned;
+    }
+    bound_history.push_back(bound);
+    const size_t h = bound_history.size();
+    const bool tailing =
+        h > static_cast<size_t>(options_.tailing_off_rounds) &&
+        bound - bound_history[h - 1 - options_.tailing_off_rounds] <
+            options_.tailing_off_relative_gain *
+                std::max(1.0, std::abs(bound));
+    if (rounds >= max_rounds || tailing) break;
+    const auto sep_start = Clock::now();
+    int32_t added = ReaddPoolCuts(lp.x);
+    if (added == 0) {
+      cuts.clear();
+      callbacks_->SeparateFractional(lp.x, &cuts);
+      added = AddCuts(&cuts, lp.x);
+    }
+    result_.separation_seconds += SecondsSince(sep_start);
+    if (added == 0) break;
+    ++rounds;
+    ++result_.cut_rounds;
+    Log(false, "cuts");
+  }
+  if (root) {
+    result_.root_bound = bound;
+    have_root_ = true;
+    root_bound_ = bound;
+    root_x_ = lp.x;
+    root_d_ = lp.reduced_costs;
+    ReducedCostFixing();
+  }
+  node->bound = bound;
+
+  const int32_t col = SelectBranchColumn(lp.x);
+  CW_CHECK(col >= 0, "BranchAndCut: fractional point without a branch column");
+  const double v = lp.x[col];
+  const double f = v - std::floor(v);
+  auto make_child = [&](bool up) {
+    auto child = std::make_unique<Node>();
+    child->id = next_node_id_++;
+    child->depth = node->depth + 1;
+    child->bound = bound;
+    child->branched_col = col;
+    child->branched_up = up;
+    child->branched_fraction = up ? 1.0 - f : f;
+    std::vector<BoundChange> extra;
+    if (up) {
+      extra.push_back({col, std::ceil(v), kInf});
+      if (std::ceil(v) >= 1.0) {
+        for (const int32_t c : implied_by_up_[col]) extra.push_back({c, 1.0, kInf});
+      }
+    } else {
+      extra.push_back({col, -kInf, std::floor(v)});
+      if (std::floor(v) <= 0.0) {
+        for (const int32_t b : implied_by_down_[col]) {
+          extra.push_back({b, -kInf, 0.0});
+        }
+      }
+    }
+    child->changes = node->changes;
+    for (const BoundChange& e : extra) {
+      auto it = std::lower_bound(
+          child->changes.begin(), child->changes.end(), e.col,
+          [](const BoundChange& c, int32_t j) { return c.col < j; });
+      if (it != child->changes.end() && it->col == e.col) {
+        it->lo = std::max(it->lo, e.lo);
+        it->hi = std::min(it->hi, e.hi);
+      } else {
+        child->changes.insert(it, e);
+      }
+    }
+    Node* raw = child.get();
+    node_store_.push_back(std::move(child));
+    return raw;
+  };
+  const bool prefer_up = f >= 0.5 || !implied_by_up_[col].empty();
+  Node* preferred = make_child(prefer_up);
+  Node* other = make_child(!prefer_up);
+  children->push_back(preferred);
+  children->push_back(other);
+  return NodeOutcome::kBranched;
+}
+
+BranchAndCutResult BranchAndCut::Impl::Solve() {
+  CW_CHECK(!solved_, "BranchAndCut::Solve called twice");
+  solved_ = true;
+  start_ = Clock::now();
+  backend_->Load(problem_.lp);
+  if (backend_->options().time_limit_seconds > options_.time_limit_seconds) {
+    LpBackendOptions lp_options = backend_->options();
+    lp_options.time_limit_seconds = options_.time_limit_seconds;
+    backend_->SetOptions(lp_options);
+  }
+  cur_lo_ = root_lo_;
+  cur_hi_ = root_hi_;
+  if (result_.has_solution) Log(true, "start");
+
+  auto root = std::make_unique<Node>();
+  root->id = next_node_id_++;
+  open_.push(root.get());
+  node_store_.push_back(std::move(root));
+  result_.status = BranchAndCutStatus::kOptimal;
+  bool stopped = false;
+  Node* next = nullptr;
+  std::vector<Node*> children;
+  while (next != nullptr || !open_.empty()) {
+    if (LimitReached()) {
+      stopped = true;
+      if (next != nullptr) open_.push(next);
+      break;
+    }
+    Node* node = next;
+    next = nullptr;
+    if (node == nullptr) {
+      node = open_.top();
+      open_.pop();
+    }
+    if (PrunedByBound(node->bound)) {
+      current_bound_ = kInf;
+      continue;
+    }
+    current_bound_ = node->bound;
+    const NodeOutcome outcome = ProcessNode(node, &children);
+    if (options_.verbosity >= 2) {
+      std::fprintf(stderr, "[%s] node %lld depth %d bound %s: %s\n",
+                   problem_.name.c_str(), static_cast<long long>(node->id),
+                   node->depth, FormatValue(node->bound).c_str(),
+                   outcome == NodeOutcome::kPruned     ? "pruned"
+                   : outcome == NodeOutcome::kBranched ? "branched"
+                                                       : "stopped");
+    }
+    if (outcome == NodeOutcome::kFailed) {
+      // Time ran out inside the node: keep it open for the final bound.
+      open_.push(node);
+      current_bound_ = kInf;
+      continue;
+    }
+    if (outcome == NodeOutcome::kBranched) {
+      next = children[0];
+      open_.push(children[1]);
+      current_bound_ = next->bound;
+    } else {
+      current_bound_ = kInf;
+    }
+    Log(false, "progress");
+  }
+  current_bound_ = kInf;
+  result_.open_nodes = static_cast<int64_t>(open_.size());
+  if (!stopped) {
+    if (incomplete_) {
+      result_.status = BranchAndCutStatus::kLpFailures;
+    } else if (!result_.has_solution) {
+      result_.status = BranchAndCutStatus::kInfeasible;
+    } else {
+      result_.status = BranchAndCutStatus::kOptimal;
+    }
+  }
+  result_.bound = result_.status == BranchAndCutStatus::kInfeasible
+                      ? kInf
+                      : GlobalBound();
+  if (result_.has_solution) {
+    result_.gap = std::max(0.0, result_.objective - result_.bound) /
+                  std::max(std::abs(result_.objective), 1e-9);
+  }
+  result_.seconds = SecondsSince(start_);
+  std::ostringstream message;
+  message << problem_.name << ": " << BranchAndCutStatusName(result_.status);
+  if (result_.lp_failures > 0) {
+    message << " (" << result_.lp_failures
+            << " LP failures: nodes dropped, bound not proven)";
+  }
+  result_.message = message.str();
+  Log(true, "done");
+  return result_;
+}
+
+BranchAndCut::BranchAndCut(MixedIntegerProblem problem, LpBackend* backend,
+                           BranchAndCutCallbacks* callbacks,
+                           const BranchAndCutOptions& options)
+    : impl_(std::make_unique<Impl>(std::move(problem), backend, callbacks,
+                                   options)) {}
+
+BranchAndCut::~BranchAndCut() = default;
+
+void BranchAndCut::SetIncumbent(std::span<const double> solution) {
+  impl_->SetIncumbent(solution);
+}
+
+BranchAndCutResult BranchAndCut::Solve() { return impl_->Solve(); }
+
+}  // namespace coverwalk

@@ -1,0 +1,354 @@
+#include "solvers/connectivity_separator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <utility>
+#include <vector>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/push_relabel_max_flow.hpp>
+
+#include "core/check.h"
+#include "core/errors.h"
+
+namespace coverwalk {
+
+namespace {
+
+using FlowTraits =
+    boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
+using FlowGraph = boost::adjacency_list<
+    boost::vecS, boost::vecS, boost::directedS, boost::no_property,
+    boost::property<
+        boost::edge_capacity_t, double,
+        boost::property<boost::edge_residual_capacity_t, double,
+                        boost::property<boost::edge_reverse_t,
+                                        FlowTraits::edge_descriptor>>>>;
+
+int32_t Find(std::vector<int32_t>& parent, int32_t i) {
+  while (parent[static_cast<size_t>(i)] != i) {
+    parent[static_cast<size_t>(i)] =
+        parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
+    i = parent[static_cast<size_t>(i)];
+  }
+  return i;
+}
+
+}  // namespace
+
+bool ConnectivitySeparatorOptions::IsValid(std::string* error) const {
+  auto fail = [error](const std::string& what) {
+    if (error != nullptr) *error = "ConnectivitySeparatorOptions: " + what;
+    return false;
+  };
+  if (!usage_cuts && !group_cutset_cuts) {
+    return fail("usage_cuts and group_cutset_cuts are both off; at least one "
+                "cut family is needed for a connected walk");
+  }
+  if (max_group_cuts_per_set < 0) {
+    return fail("max_group_cuts_per_set = " +
+                std::to_string(max_group_cuts_per_set) + " must be >= 0");
+  }
+  if (!usage_cuts && max_group_cuts_per_set == 0) {
+    return fail("with usage_cuts off, max_group_cuts_per_set must be >= 1");
+  }
+  if (max_cuts_per_round < 1) {
+    return fail("max_cuts_per_round = " + std::to_string(max_cuts_per_round) +
+                " must be >= 1");
+  }
+  if (!(support_tolerance > 0.0 && support_tolerance < 0.5)) {
+    std::ostringstream out;
+    out << "support_tolerance = " << support_tolerance
+        << " must be in (0, 0.5)";
+    return fail(out.str());
+  }
+  if (!(violation_tolerance > 0.0 && violation_tolerance <= 0.1)) {
+    std::ostringstream out;
+    out << "violation_tolerance = " << violation_tolerance
+        << " must be in (0, 0.1]";
+    return fail(out.str());
+  }
+  if (max_flow_runs_per_round < 0) {
+    return fail("max_flow_runs_per_round = " +
+                std::to_string(max_flow_runs_per_round) + " must be >= 0");
+  }
+  return true;
+}
+
+ConnectivitySeparator::ConnectivitySeparator(
+    const CoverageGraph& graph, const PostmanMip& mip,
+    const ConnectivitySeparatorOptions& options)
+    : graph_(graph), mip_(mip), options_(options) {
+  std::string error;
+  if (!options_.IsValid(&error)) throw InputError(error);
+  CW_CHECK(mip_.exact && mip_.num_arcs == graph_.num_arcs(),
+           "ConnectivitySeparator: needs the exact model of `graph`");
+}
+
+int32_t ConnectivitySeparator::SupportComponents(
+    std::span<const double> x, double threshold,
+    std::vector<int32_t>* component) const {
+  const int32_t n = graph_.num_nodes();
+  std::vector<int32_t> parent(static_cast<size_t>(n));
+  std::iota(parent.begin(), parent.end(), 0);
+  std::vector<uint8_t> touched(static_cast<size_t>(n), 0);
+  for (int32_t a = 0; a < graph_.num_arcs(); ++a) {
+    if (x[a] <= threshold) continue;
+    const GraphArc& arc = graph_.arcs[static_cast<size_t>(a)];
+    touched[static_cast<size_t>(arc.tail)] = 1;
+    touched[static_cast<size_t>(arc.head)] = 1;
+    const int32_t p = Find(parent, arc.tail);
+    const int32_t q = Find(parent, arc.head);
+    if (p != q) parent[static_cast<size_t>(std::max(p, q))] = std::min(p, q);
+  }
+  component->assign(static_cast<size_t>(n), -1);
+  std::vector<int32_t> id_of_root(static_cast<size_t>(n), -1);
+  int32_t count = 0;
+  for (int32_t i = 0; i < n; ++i) {
+    if (!touched[static_cast<size_t>(i)]) continue;
+    const int32_t r = Find(parent, i);
+    if (id_of_root[static_cast<size_t>(r)] < 0) {
+      id_of_root[static_cast<size_t>(r)] = count++;
+    }
+    (*component)[static_cast<size_t>(i)] = id_of_root[static_cast<size_t>(r)];
+  }
+  return count;
+}
+
+int32_t ConnectivitySeparator::CutsForSet(std::span<const double> x,
+                                          const std::vector<uint8_t>& in_set,
+                                          double out_capacity,
+                                          std::vector<LpRow>* cuts) {
+  const double tol = options_.violation_tolerance;
+  std::vector<LpTerm> out_terms;
+  double best_y = -1.0;
+  int32_t best_usage = -1;
+  for (int32_t a = 0; a < graph_.num_arcs(); ++a) {
+    const GraphArc& arc = graph_.arcs[static_cast<size_t>(a)];
+    if (!in_set[static_cast<size_t>(arc.tail)]) continue;
+    if (!in_set[static_cast<size_t>(arc.head)]) out_terms.push_back({a, 1.0});
+    const int32_t y = mip_.usage_column[static_cast<size_t>(a)];
+    if (y >= 0 && x[y] > best_y) {
+      best_y = x[y];
+      best_usage = y;
+    }
+  }
+  (void)out_capacity;
+  double out_value = 0.0;
+  for (const LpTerm& t : out_terms) out_value += x[t.index];
+
+  int32_t added = 0;
+  if (options_.usage_cuts && best_usage >= 0 && best_y - out_value > tol) {
+    LpRow row;
+    row.lo = 0.0;
+    row.terms = out_terms;
+    row.terms.push_back({best_usage, -1.0});
+    cuts->push_back(std::move(row));
+    ++stats_.usage_cuts;
+    ++added;
+  }
+  if (options_.group_cutset_cuts && options_.max_group_cuts_per_set > 0 &&
+      1.0 - out_value > tol) {
+    // Rows whose outside part (arcs touching no node of S) is below
+    // 1 - x(delta+(S)).
+    std::vector<std::pair<double, int32_t>> violated;
+    for (size_t r = 0; r < mip_.coverage_rows.size(); ++r) {
+      double outside = 0.0;
+      for (const int32_t a : mip_.coverage_rows[r]) {
+        const GraphArc& arc = graph_.arcs[static_cast<size_t>(a)];
+        if (in_set[static_cast<size_t>(arc.tail)] ||
+            in_set[static_cast<size_t>(arc.head)]) {
+          continue;
+        }
+        outside += x[a];
+        if (outside + out_value >= 1.0 - tol) break;
+      }
+      const double violation = 1.0 - out_value - outside;
+      if (violation > tol) {
+        violated.emplace_back(-violation, static_cast<int32_t>(r));
+      }
+    }
+    std::sort(violated.begin(), violated.end());
+    const size_t take = std::min(
+        violated.size(), static_cast<size_t>(options_.max_group_cuts_per_set));
+    for (size_t k = 0; k < take; ++k) {
+      LpRow row;
+      row.lo = 1.0;
+      row.terms = out_terms;
+      for (const int32_t a :
+           mip_.coverage_rows[static_cast<size_t>(violated[k].second)]) {
+        const GraphArc& arc = graph_.arcs[static_cast<size_t>(a)];
+        if (in_set[static_cast<size_t>(arc.tail)] ||
+            in_set[static_cast<size_t>(arc.head)]) {
+          continue;
+        }
+        row.terms.push_back({a, 1.0});
+      }
+      cuts->push_back(std::move(row));
+      ++stats_.group_cuts;
+      ++added;
+    }
+  }
+  return added;
+}
+
+bool ConnectivitySeparator::SeparateIntegral(std::span<const double> x,
+                                             std::vector<double>* solution,
+                                             std::vector<LpRow>* cuts) {
+  ++stats_.integral_calls;
+  std::vector<int32_t> component;
+  const int32_t count = SupportComponents(x, 0.5, &component);
+  const int32_t home = component[static_cast<size_t>(graph_.depot)];
+  bool feasible = home >= 0;
+  for (size_t r = 0; feasible && r < mip_.coverage_rows.size(); ++r) {
+    bool covered = false;
+    for (const int32_t a : mip_.coverage_rows[r]) {
+      if (x[a] >= 0.5 &&
+          component[static_cast<size_t>(
+              graph_.arcs[static_cast<size_t>(a)].tail)] == home) {
+        covered = true;
+        break;
+      }
+    }
+    feasible = covered;
+  }
+  if (feasible) {
+    solution->assign(x.begin(), x.end());
+    for (int32_t a = 0; a < graph_.num_arcs(); ++a) {
+      const bool keep =
+          x[a] >= 0.5 &&
+          component[static_cast<size_t>(
+              graph_.arcs[static_cast<size_t>(a)].tail)] == home;
+      if (!keep) (*solution)[static_cast<size_t>(a)] = 0.0;
+      const int32_t y = mip_.usage_column[static_cast<size_t>(a)];
+      if (y >= 0) (*solution)[static_cast<size_t>(y)] = keep ? 1.0 : 0.0;
+    }
+    return true;
+  }
+  std::vector<uint8_t> in_set(static_cast<size_t>(graph_.num_nodes()));
+  for (int32_t c = 0; c < count; ++c) {
+    if (c == home) continue;
+    for (size_t i = 0; i < in_set.size(); ++i) in_set[i] = component[i] == c;
+    CutsForSet(x, in_set, 0.0, cuts);
+  }
+  return false;
+}
+
+void ConnectivitySeparator::SeparateFractional(std::span<const double> x,
+                                               std::vector<LpRow>* cuts) {
+  ++stats_.fractional_calls;
+  const size_t first = cuts->size();
+  const int32_t n = graph_.num_nodes();
+  std::vector<int32_t> component;
+  const int32_t count =
+      SupportComponents(x, options_.support_tolerance, &component);
+  const int32_t home = component[static_cast<size_t>(graph_.depot)];
+  std::vector<uint8_t> in_set(static_cast<size_t>(n));
+  for (int32_t c = 0; c < count; ++c) {
+    if (c == home) continue;
+    for (size_t i = 0; i < in_set.size(); ++i) in_set[i] = component[i] == c;
+    CutsForSet(x, in_set, 0.0, cuts);
+    if (cuts->size() - first >=
+        static_cast<size_t>(options_.max_cuts_per_round)) {
+      return;
+    }
+  }
+  if (cuts->size() > first || home < 0 ||
+      options_.max_flow_runs_per_round == 0) {
+    return;
+  }
+
+  // Max-flow from each support node to the depot on capacities x.
+  std::vector<int32_t> vertex(static_cast<size_t>(n), -1);
+  std::vector<int32_t> node_of_vertex;
+  for (int32_t i = 0; i < n; ++i) {
+    if (component[static_cast<size_t>(i)] == home) {
+      vertex[static_cast<size_t>(i)] =
+          static_cast<int32_t>(node_of_vertex.size());
+      node_of_vertex.push_back(i);
+    }
+  }
+  FlowGraph g(node_of_vertex.size());
+  auto capacity = boost::get(boost::edge_capacity, g);
+  auto residual = boost::get(boost::edge_residual_capacity, g);
+  auto reverse = boost::get(boost::edge_reverse, g);
+  for (int32_t a = 0; a < graph_.num_arcs(); ++a) {
+    if (x[a] <= options_.support_tolerance) continue;
+    const GraphArc& arc = graph_.arcs[static_cast<size_t>(a)];
+    if (arc.tail == arc.head) continue;
+    const int32_t u = vertex[static_cast<size_t>(arc.tail)];
+    const int32_t v = vertex[static_cast<size_t>(arc.head)];
+    CW_CHECK(u >= 0 && v >= 0, "ConnectivitySeparator: support arc outside");
+    const auto e = boost::add_edge(u, v, g).first;
+    const auto r = boost::add_edge(v, u, g).first;
+    capacity[e] = x[a];
+    capacity[r] = 0.0;
+    reverse[e] = r;
+    reverse[r] = e;
+  }
+  // Candidate sources by decreasing usage weight.
+  std::vector<double> weight(static_cast<size_t>(n), 0.0);
+  for (int32_t a = 0; a < graph_.num_arcs(); ++a) {
+    const int32_t t = graph_.arcs[static_cast<size_t>(a)].tail;
+    if (vertex[static_cast<size_t>(t)] < 0) continue;
+    const int32_t y = mip_.usage_column[static_cast<size_t>(a)];
+    const double w = y >= 0 ? x[y] : 0.0;
+    weight[static_cast<size_t>(t)] =
+        std::max(weight[static_cast<size_t>(t)], std::max(w, 1e-3 * x[a]));
+  }
+  std::vector<int32_t> order;
+  for (const int32_t i : node_of_vertex) {
+    if (i != graph_.depot && weight[static_cast<size_t>(i)] > 0.0) {
+      order.push_back(i);
+    }
+  }
+  std::stable_sort(order.begin(), order.end(), [&](int32_t p, int32_t q) {
+    return weight[static_cast<size_t>(p)] > weight[static_cast<size_t>(q)];
+  });
+  std::vector<uint8_t> done(static_cast<size_t>(n), 0);
+  int32_t runs = 0;
+  const int32_t sink = vertex[static_cast<size_t>(graph_.depot)];
+  std::vector<int32_t> stack;
+  for (const int32_t i : order) {
+    if (done[static_cast<size_t>(i)]) continue;
+    if (runs >= options_.max_flow_runs_per_round) break;
+    ++runs;
+    ++stats_.max_flow_runs;
+    const int32_t source = vertex[static_cast<size_t>(i)];
+    const double flow = boost::push_relabel_max_flow(g, source, sink);
+    if (flow >= 1.0 - options_.violation_tolerance &&
+        flow >= weight[static_cast<size_t>(i)]) {
+      continue;
+    }
+    // S = vertices reachable from the source in the residual graph.
+    std::fill(in_set.begin(), in_set.end(), 0);
+    in_set[static_cast<size_t>(i)] = 1;
+    stack.assign(1, source);
+    while (!stack.empty()) {
+      const int32_t u = stack.back();
+      stack.pop_back();
+      for (auto [e, end] = boost::out_edges(u, g); e != end; ++e) {
+        if (residual[*e] <= 1e-9) continue;
+        const int32_t v = static_cast<int32_t>(boost::target(*e, g));
+        const int32_t node = node_of_vertex[static_cast<size_t>(v)];
+        if (in_set[static_cast<size_t>(node)]) continue;
+        in_set[static_cast<size_t>(node)] = 1;
+        stack.push_back(v);
+      }
+    }
+    if (in_set[static_cast<size_t>(graph_.depot)]) continue;  // round-off
+    if (CutsForSet(x, in_set, flow, cuts) > 0) {
+      for (int32_t k = 0; k < n; ++k) {
+        if (in_set[static_cast<size_t>(k)]) done[static_cast<size_t>(k)] = 1;
+      }
+    }
+    if (cuts->size() - first >=
+        static_cast<size_t>(options_.max_cuts_per_round)) {
+      break;
+    }
+  }
+}
+
+}  // namespace coverwalk

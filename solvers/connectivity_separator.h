@@ -1,0 +1,102 @@
+// Connectivity cuts for the exact postman model (postman_mip.h): the lazy
+// constraints that force one connected closed walk through the depot q0.
+//
+// For a node set S not containing q0 (delta+(S) = arcs leaving S):
+//   usage cut          x(delta+(S)) - y_a >= 0        tail(a) in S, a with
+//                                                     a usage column;
+//   group-cutset cut   x(delta+(S)) + sum_{a in R \ T(S)} x_a >= 1
+//                                                     R a coverage row, T(S)
+//                                                     the arcs touching S.
+// Both are valid for every connected walk through q0: if the walk uses an
+// arc with an end in S it must enter and leave S; otherwise row R is covered
+// by an arc that touches no node of S (DESIGN.md "Solver notes").
+//
+// Integral points (SeparateIntegral): the weakly connected components of
+// the support {a : x_a >= 1}. The point is feasible iff every coverage row
+// has an arc in use inside q0's component; then the solution is x restricted
+// to that component (dropping the other components never costs more) with
+// y_a = 1 on its used arcs. Otherwise, for every other component S: the
+// usage cut of the arc with the largest y whose tail is in S, and
+// group-cutset cuts for the rows covered only by arcs touching S (at most
+// max_group_cuts_per_set). At least one cut is violated (a row not covered
+// in q0's component has y_a > 0 on some used arc a outside it).
+//
+// Fractional points (SeparateFractional): first the components of the
+// support {x_a > support_tolerance} as above (x(delta+(S)) = 0). If they
+// give nothing: for the support nodes i != q0 in order of decreasing
+// w_i = max_{tail(a) = i} y_a, a max-flow from i to q0 (Boost.Graph
+// push-relabel, capacities x_a); when it is below w_i by more than the
+// violation tolerance, S = the nodes reachable from i in the residual
+// graph gives the most violated usage cut over the arcs with tail in S and
+// the most violated group-cutset cuts. Nodes already inside a set found in
+// this round are skipped; at most max_cuts_per_round cuts per call.
+#pragma once
+
+#include <cstdint>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "core/coverage_graph.h"
+#include "solvers/lp_model.h"
+#include "solvers/postman_mip.h"
+
+namespace coverwalk {
+
+struct ConnectivitySeparatorOptions {
+  bool usage_cuts = true;         // x(delta+(S)) >= y_a
+  bool group_cutset_cuts = true;  // x(delta+(S)) + x(R \ T(S)) >= 1
+  int32_t max_group_cuts_per_set = 10;  // >= 0
+  int32_t max_cuts_per_round = 200;     // >= 1
+  // Arcs with x_a above this form the fractional support. In (0, 0.5).
+  double support_tolerance = 1e-6;
+  // Cuts violated by less than this are not returned. In (0, 0.1].
+  double violation_tolerance = 1e-6;
+  // Max-flow runs per fractional round (0 = components only). >= 0.
+  int32_t max_flow_runs_per_round = 1000000;
+
+  bool IsValid(std::string* error) const;
+};
+
+struct ConnectivitySeparatorStats {
+  int64_t integral_calls = 0;
+  int64_t fractional_calls = 0;
+  int64_t max_flow_runs = 0;
+  int64_t usage_cuts = 0;
+  int64_t group_cuts = 0;
+};
+
+class ConnectivitySeparator {
+ public:
+  // `graph` is the reduced graph and `mip` its exact model (mip.exact).
+  // Both must outlive the separator. Throws InputError for invalid options.
+  ConnectivitySeparator(const CoverageGraph& graph, const PostmanMip& mip,
+                        const ConnectivitySeparatorOptions& options = {});
+
+  // x: an integral point of the model (all columns). Returns true and fills
+  // `solution` when feasible; otherwise appends violated cuts.
+  bool SeparateIntegral(std::span<const double> x,
+                        std::vector<double>* solution,
+                        std::vector<LpRow>* cuts);
+  // Appends cuts violated by the fractional point x.
+  void SeparateFractional(std::span<const double> x, std::vector<LpRow>* cuts);
+
+  const ConnectivitySeparatorStats& stats() const { return stats_; }
+
+ private:
+  // Cuts for node set S (in_set marks it); returns how many were added.
+  int32_t CutsForSet(std::span<const double> x,
+                     const std::vector<uint8_t>& in_set, double out_capacity,
+                     std::vector<LpRow>* cuts);
+  // Weak components of the arcs with x_a > threshold; component[i] = -1 for
+  // nodes without such arcs.
+  int32_t SupportComponents(std::span<const double> x, double threshold,
+                            std::vector<int32_t>* component) const;
+
+  const CoverageGraph& graph_;
+  const PostmanMip& mip_;
+  ConnectivitySeparatorOptions options_;
+  ConnectivitySeparatorStats stats_;
+};
+
+}  // namespace coverwalk

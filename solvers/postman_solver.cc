@@ -1,0 +1,403 @@
+#include "solvers/postman_solver.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/check.h"
+#include "core/errors.h"
+#include "solvers/postman_mip.h"
+
+namespace coverwalk {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+void ValidateGraph(const CoverageGraph& graph, const char* what) {
+  if (graph.num_nodes() == 0) {
+    throw InputError(std::string(what) +
+                     ": the graph is empty (no nodes); a depot node is "
+                     "required");
+  }
+  for (int32_t a = 0; a < graph.num_arcs(); ++a) {
+    const double cost = graph.arcs[static_cast<size_t>(a)].cost;
+    if (!std::isfinite(cost) || cost < 0.0) {
+      std::ostringstream out;
+      out << what << ": arc " << a << " has cost " << cost
+          << "; arc costs must be finite and >= 0";
+      throw InputError(out.str());
+    }
+  }
+  graph.Validate(what);
+}
+
+void ThrowIfInvalid(const PostmanSolverOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw InputError(error);
+}
+
+// Presolve, reduced graph and the stop for infeasible instances.
+struct Prepared {
+  PostmanPresolveResult presolve;
+  CoverageGraph reduced;
+  std::vector<int32_t> original_arc;
+  double seconds = 0.0;
+};
+
+Prepared Prepare(const CoverageGraph& graph,
+                 const PostmanSolverOptions& options) {
+  const auto start = Clock::now();
+  Prepared p;
+  PostmanPresolveOptions presolve_options;
+  presolve_options.restrict_to_depot_component = true;
+  presolve_options.merge_identical_rows = options.presolve_rows;
+  presolve_options.drop_dominated_rows = options.presolve_rows;
+  p.presolve = PresolvePostman(graph, presolve_options);
+  if (p.presolve.status == PostmanPresolveStatus::kReduced) {
+    p.reduced = ReducedPostmanGraph(graph, p.presolve, &p.original_arc);
+  }
+  p.seconds = SecondsSince(start);
+  return p;
+}
+
+Walk ToOriginal(const Walk& walk, const std::vector<int32_t>& original_arc) {
+  Walk out;
+  out.cost = walk.cost;
+  out.arcs.reserve(walk.arcs.size());
+  for (const int32_t a : walk.arcs) {
+    out.arcs.push_back(original_arc[static_cast<size_t>(a)]);
+  }
+  return out;
+}
+
+std::vector<int32_t> UseOfWalk(const CoverageGraph& graph, const Walk& walk) {
+  std::vector<int32_t> use(static_cast<size_t>(graph.num_arcs()), 0);
+  for (const int32_t a : walk.arcs) ++use[static_cast<size_t>(a)];
+  return use;
+}
+
+bool LeavesDepot(const CoverageGraph& graph, const Walk& walk) {
+  return !walk.arcs.empty() &&
+         graph.arcs[static_cast<size_t>(walk.arcs.front())].tail ==
+             graph.depot;
+}
+
+// Fills the common fields of a solution from the presolve.
+PostmanSolution StartSolution(PostmanMode mode, const CoverageGraph& graph,
+                              const PostmanSolverOptions& options,
+                              Prepared* prepared) {
+  PostmanSolution s;
+  s.mode = mode;
+  s.lp = options.lp;
+  s.observable_targets = graph.CountObservedTargets();
+  s.presolve = prepared->presolve;
+  s.presolve_seconds = prepared->seconds;
+  if (prepared->presolve.status == PostmanPresolveStatus::kInfeasible) {
+    s.status = PostmanStatus::kInfeasible;
+    s.message = prepared->presolve.message;
+    s.bound = std::numeric_limits<double>::infinity();
+  }
+  return s;
+}
+
+void FinishWalk(const CoverageGraph& graph, PostmanSolution* s) {
+  s->cost = s->walk.cost;
+  s->total_steps = static_cast<int64_t>(s->walk.arcs.size());
+  s->covered_targets = CountCoveredTargets(graph, s->walk);
+  s->gap = s->cost > 0.0 ? std::max(0.0, s->cost - s->bound) / s->cost
+                         : (s->cost - s->bound <= 1e-9 ? 0.0 : 1.0);
+}
+
+// IP (1): rounding into a covering circulation as primal heuristic.
+class ApproximateCallbacks : public BranchAndCutCallbacks {
+ public:
+  ApproximateCallbacks(const CoverageGraph& reduced, const PostmanMip& mip,
+                       const PostmanHeuristicOptions& options)
+      : reduced_(reduced), mip_(mip), options_(options) {}
+
+  bool Heuristic(std::span<const double> x,
+                 std::vector<double>* solution) override {
+    const PostmanCirculationResult r = RoundToCoveringCirculation(
+        reduced_, x.subspan(0, static_cast<size_t>(mip_.num_arcs)), options_);
+    if (r.status != PostmanHeuristicStatus::kFound) return false;
+    *solution = SolutionOfArcUse(mip_, r.use);
+    return true;
+  }
+
+ private:
+  const CoverageGraph& reduced_;
+  const PostmanMip& mip_;
+  const PostmanHeuristicOptions& options_;
+};
+
+// Exact model: lazy connectivity cuts and rounding into covering walks.
+class ExactCallbacks : public BranchAndCutCallbacks {
+ public:
+  ExactCallbacks(const CoverageGraph& reduced, const PostmanMip& mip,
+                 const PostmanSolverOptions& options)
+      : reduced_(reduced),
+        mip_(mip),
+        options_(options),
+        separator_(reduced, mip, options.connectivity) {}
+
+  bool CheckIntegral(std::span<const double> x, std::vector<double>* solution,
+                     std::vector<LpRow>* cuts) override {
+    return separator_.SeparateIntegral(x, solution, cuts);
+  }
+  void SeparateFractional(std::span<const double> x,
+                          std::vector<LpRow>* cuts) override {
+    separator_.SeparateFractional(x, cuts);
+  }
+  bool Heuristic(std::span<const double> x,
+                 std::vector<double>* solution) override {
+    const PostmanHeuristicResult r = RoundToCoveringWalk(
+        reduced_, x.subspan(0, static_cast<size_t>(mip_.num_arcs)),
+        options_.heuristic);
+    if (r.status != PostmanHeuristicStatus::kFound ||
+        !LeavesDepot(reduced_, r.walk)) {
+      return false;
+    }
+    *solution = SolutionOfArcUse(mip_, UseOfWalk(reduced_, r.walk));
+    return true;
+  }
+  const ConnectivitySeparatorStats& stats() const {
+    return separator_.stats();
+  }
+
+ private:
+  const CoverageGraph& reduced_;
+  const PostmanMip& mip_;
+  const PostmanSolverOptions& options_;
+  ConnectivitySeparator separator_;
+};
+
+// `problem` is copied: the callbacks keep referring to the PostmanMip.
+BranchAndCutResult RunSearch(MixedIntegerProblem problem,
+                             BranchAndCutCallbacks* callbacks,
+                             const PostmanSolverOptions& options,
+                             const BranchAndCutOptions& search,
+                             const std::vector<double>* incumbent) {
+  std::unique_ptr<LpBackend> backend =
+      MakeLpBackend(options.lp, options.lp_options);
+  BranchAndCut bc(std::move(problem), backend.get(), callbacks, search);
+  if (incumbent != nullptr) bc.SetIncumbent(*incumbent);
+  return bc.Solve();
+}
+
+PostmanStatus StatusOfSearch(const BranchAndCutResult& r) {
+  if (!r.has_solution) {
+    return r.status == BranchAndCutStatus::kInfeasible
+               ? PostmanStatus::kInfeasible
+               : PostmanStatus::kNoWalk;
+  }
+  return r.status == BranchAndCutStatus::kOptimal ||
+                 r.status == BranchAndCutStatus::kGapReached
+             ? PostmanStatus::kOptimal
+             : PostmanStatus::kFeasible;
+}
+
+}  // namespace
+
+const char* PostmanModeName(PostmanMode mode) {
+  switch (mode) {
+    case PostmanMode::kApproximate:
+      return "approx";
+    case PostmanMode::kExact:
+      return "exact";
+  }
+  return "unknown";
+}
+
+const char* PostmanStatusName(PostmanStatus status) {
+  switch (status) {
+    case PostmanStatus::kOptimal:
+      return "optimal";
+    case PostmanStatus::kFeasible:
+      return "feasible";
+    case PostmanStatus::kInfeasible:
+      return "infeasible";
+    case PostmanStatus::kNoWalk:
+      return "no walk";
+  }
+  return "unknown";
+}
+
+bool PostmanSolverOptions::IsValid(std::string* error) const {
+  if (!lp_options.IsValid(error)) return false;
+  if (!search.IsValid(error)) return false;
+  if (!connectivity.IsValid(error)) return false;
+  if (!heuristic.IsValid(error)) return false;
+  return true;
+}
+
+std::string PostmanSolution::BriefReport() const {
+  std::ostringstream out;
+  out.precision(6);
+  out << PostmanModeName(mode) << " (" << LpBackendKindName(lp)
+      << "): " << PostmanStatusName(status);
+  if (has_walk()) {
+    out << ", cost " << cost << " m, bound " << bound;
+    out.precision(3);
+    out << ", gap " << 100.0 * gap << "%";
+    out.precision(6);
+    out << ", " << total_steps << " steps";
+    if (mode == PostmanMode::kApproximate) {
+      out << " (" << subtour_steps << " in " << subtours << " subtours)";
+    }
+    out << ", covers " << covered_targets << "/" << observable_targets;
+  }
+  out.precision(4);
+  out << ", " << seconds << " s";
+  return out.str();
+}
+
+std::string PostmanSolution::FullReport() const {
+  std::ostringstream out;
+  out << BriefReport() << "\n";
+  if (!message.empty()) out << "  " << message << "\n";
+  out << "  presolve: " << presolve.BriefReport() << "\n";
+  if (mode == PostmanMode::kApproximate && has_walk()) {
+    out.precision(8);
+    out << "  IP (1) objective " << ip1_objective << " m; subtours cost "
+        << subtour_cost << " m, connecting arcs " << connecting_cost
+        << " m\n";
+  }
+  if (mode == PostmanMode::kExact) {
+    out << "  separation: " << separation.max_flow_runs << " max-flows, "
+        << separation.usage_cuts << " usage cuts, " << separation.group_cuts
+        << " group-cutset cuts\n";
+  }
+  std::string search_report = search.FullReport();
+  out << search_report;
+  return out.str();
+}
+
+PostmanSolution SolveApproximatePostman(const CoverageGraph& graph,
+                                        const PostmanSolverOptions& options) {
+  const auto start = Clock::now();
+  ValidateGraph(graph, "SolveApproximatePostman");
+  ThrowIfInvalid(options);
+  Prepared prepared = Prepare(graph, options);
+  PostmanSolution s =
+      StartSolution(PostmanMode::kApproximate, graph, options, &prepared);
+  if (s.status == PostmanStatus::kInfeasible) {
+    s.seconds = SecondsSince(start);
+    return s;
+  }
+  const PostmanMip layout = BuildApproximatePostmanMip(
+      prepared.reduced, prepared.presolve.rows, prepared.original_arc);
+  ApproximateCallbacks callbacks(prepared.reduced, layout, options.heuristic);
+  s.search = RunSearch(layout.problem, &callbacks, options, options.search,
+                       nullptr);
+  s.status = StatusOfSearch(s.search);
+  s.bound = s.search.bound;
+  if (!s.search.has_solution) {
+    s.message = s.search.message;
+    s.seconds = SecondsSince(start);
+    return s;
+  }
+  s.ip1_objective = s.search.objective;
+  const std::vector<int32_t> use = ArcUseOfSolution(layout, s.search.solution);
+  const std::vector<std::vector<int32_t>> subtours =
+      SplitSubtours(prepared.reduced, use);
+  const ConnectSubtoursResult joined =
+      ConnectSubtours(prepared.reduced, subtours);
+  // Every arc of the reduced graph lies in q0's strongly connected
+  // component, so Algorithm 5 always reaches every subtour.
+  CW_CHECK(joined.status == ConnectSubtoursStatus::kConnected,
+           joined.message.c_str());
+  s.walk = ToOriginal(joined.walk, prepared.original_arc);
+  s.subtours = static_cast<int32_t>(subtours.size());
+  s.subtour_steps = joined.subtour_steps;
+  s.subtour_cost = joined.subtour_cost;
+  s.connecting_cost = joined.connecting_cost;
+  FinishWalk(graph, &s);
+  s.message = s.search.message;
+  s.seconds = SecondsSince(start);
+  return s;
+}
+
+PostmanSolution SolveExactPostman(const CoverageGraph& graph,
+                                  const PostmanSolverOptions& options,
+                                  const PostmanSolution* approximate) {
+  const auto start = Clock::now();
+  ValidateGraph(graph, "SolveExactPostman");
+  ThrowIfInvalid(options);
+  PostmanSolution approx_storage;
+  if (approximate == nullptr && options.use_approximate_incumbent) {
+    approx_storage = SolveApproximatePostman(graph, options);
+    approximate = &approx_storage;
+  }
+  Prepared prepared = Prepare(graph, options);
+  PostmanSolution s =
+      StartSolution(PostmanMode::kExact, graph, options, &prepared);
+  if (s.status == PostmanStatus::kInfeasible) {
+    s.seconds = SecondsSince(start);
+    return s;
+  }
+  const PostmanMip layout = BuildExactPostmanMip(
+      prepared.reduced, prepared.presolve.rows, prepared.original_arc);
+
+  BranchAndCutOptions search = options.search;
+  std::vector<double> incumbent;
+  bool have_incumbent = false;
+  if (approximate != nullptr && approximate->has_walk()) {
+    search.known_lower_bound =
+        std::max(search.known_lower_bound, approximate->bound);
+    // The approximate walk in reduced arc ids, shortened by ImproveWalk.
+    std::vector<int32_t> reduced_of(static_cast<size_t>(graph.num_arcs()), -1);
+    for (size_t r = 0; r < prepared.original_arc.size(); ++r) {
+      reduced_of[static_cast<size_t>(prepared.original_arc[r])] =
+          static_cast<int32_t>(r);
+    }
+    Walk walk;
+    bool mapped = true;
+    for (const int32_t a : approximate->walk.arcs) {
+      const int32_t r = reduced_of[static_cast<size_t>(a)];
+      if (r < 0) {
+        mapped = false;
+        break;
+      }
+      walk.arcs.push_back(r);
+    }
+    if (mapped) {
+      walk.cost = WalkCost(prepared.reduced, walk.arcs);
+      walk = ImproveWalk(prepared.reduced, walk,
+                         options.heuristic.improvement);
+      if (LeavesDepot(prepared.reduced, walk)) {
+        incumbent = SolutionOfArcUse(layout, UseOfWalk(prepared.reduced, walk));
+        have_incumbent = true;
+      }
+    }
+  }
+  ExactCallbacks callbacks(prepared.reduced, layout, options);
+  s.search = RunSearch(layout.problem, &callbacks, options, search,
+                       have_incumbent ? &incumbent : nullptr);
+  s.separation = callbacks.stats();
+  s.status = StatusOfSearch(s.search);
+  s.bound = s.search.bound;
+  s.message = s.search.message;
+  if (s.search.has_solution) {
+    const std::vector<int32_t> use =
+        ArcUseOfSolution(layout, s.search.solution);
+    const Walk walk = ExtractWalk(prepared.reduced, use);
+    s.walk = ToOriginal(walk, prepared.original_arc);
+    s.subtours = 1;
+    s.subtour_steps = static_cast<int64_t>(s.walk.arcs.size());
+    s.subtour_cost = s.walk.cost;
+    FinishWalk(graph, &s);
+  }
+  s.seconds = SecondsSince(start);
+  return s;
+}
+
+}  // namespace coverwalk

@@ -1,0 +1,121 @@
+// The postman solvers of DESIGN.md "Path-finding": from a CoverageGraph to
+// a closed walk through the depot q0 that covers every observable target.
+//
+// Both modes presolve first (postman_presolve.h, restricted to q0's strongly
+// connected component: a closed walk through q0 uses no other arc) and work
+// on the reduced graph (postman_mip.h).
+//
+// Approximate mode (the paper's): IP (1) solved by the project's
+// branch-and-cut (branch_and_cut.h) without connectivity cuts, with LP
+// rounding into a covering circulation as primal heuristic; its optimal
+// support split into subtours (SplitSubtours) and joined by Algorithm 5
+// (ConnectSubtours, Dijkstra on the graph). `bound` is the IP (1) bound: a
+// lower bound on the optimal connected walk, not on the approximate walk.
+//
+// Exact mode: the usage-variable model with lazy connectivity cuts
+// (connectivity_separator.h), first incumbent = the approximate walk
+// improved by ImproveWalk (if `use_approximate_incumbent`), LP rounding into
+// covering walks (RoundToCoveringWalk) as primal heuristic, and the IP (1)
+// bound as known lower bound. The result is a connected walk with its proven
+// gap: cost - bound <= the requested gap when the status is kOptimal.
+//
+// Errors: an empty graph, a negative or non-finite arc cost and any other
+// broken CoverageGraph invariant throw InputError (naming the arc or node);
+// invalid options throw InputError naming the field. A depot without usable
+// out-arcs, or targets that no closed walk through q0 can observe, give
+// status kInfeasible with a message naming them.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "core/coverage_graph.h"
+#include "solvers/branch_and_cut.h"
+#include "solvers/connectivity_separator.h"
+#include "solvers/lp_backend.h"
+#include "solvers/postman_heuristics.h"
+#include "solvers/postman_presolve.h"
+#include "solvers/walk.h"
+
+namespace coverwalk {
+
+enum class PostmanMode { kApproximate, kExact };
+const char* PostmanModeName(PostmanMode mode);  // "approx", "exact"
+
+struct PostmanSolverOptions {
+  LpBackendKind lp = LpBackendKind::kClp;  // solver.lp: ipopt | clp
+  LpBackendOptions lp_options;
+  // Search limits and tolerances (time limit, relative gap, nodes, log).
+  // The time limit applies to each mode's branch-and-cut separately.
+  BranchAndCutOptions search;
+  // Merge identical and drop dominated coverage rows (the arc/node
+  // reduction to q0's component always runs).
+  bool presolve_rows = true;
+  ConnectivitySeparatorOptions connectivity;
+  PostmanHeuristicOptions heuristic;
+  // Exact mode: start from the approximate walk (solved first) and use its
+  // IP (1) bound.
+  bool use_approximate_incumbent = true;
+
+  bool IsValid(std::string* error) const;
+};
+
+enum class PostmanStatus {
+  kOptimal,     // the mode's model is solved within the gap tolerance
+  kFeasible,    // a walk, but limits stopped the proof (see search.status)
+  kInfeasible,  // no closed walk through q0 covers every observable target
+  kNoWalk,      // limits stopped the search before any walk was found
+};
+const char* PostmanStatusName(PostmanStatus status);
+
+struct PostmanSolution {
+  PostmanMode mode = PostmanMode::kApproximate;
+  PostmanStatus status = PostmanStatus::kNoWalk;
+  std::string message;
+  LpBackendKind lp = LpBackendKind::kClp;
+
+  Walk walk;  // arcs of the ORIGINAL graph, closed at q0
+  double cost = std::numeric_limits<double>::quiet_NaN();  // m, walk.cost
+  // A proven lower bound on the cheapest connected covering walk (both
+  // modes); gap = (cost - bound) / cost.
+  double bound = -std::numeric_limits<double>::infinity();
+  double gap = std::numeric_limits<double>::infinity();
+  // Approximate mode: the IP (1) optimum (objective of the circulation
+  // before joining); NaN in exact mode.
+  double ip1_objective = std::numeric_limits<double>::quiet_NaN();
+
+  // Table I counts. Exact mode: one subtour, no connecting arcs.
+  int32_t subtours = 0;
+  int64_t subtour_steps = 0;  // arcs travelled inside the subtours
+  int64_t total_steps = 0;    // arcs of the whole walk
+  double subtour_cost = 0.0;     // m
+  double connecting_cost = 0.0;  // m
+  int32_t observable_targets = 0;  // observed by some arc of the graph
+  int32_t covered_targets = 0;     // observed by the walk (cached sets)
+
+  PostmanPresolveResult presolve;
+  BranchAndCutResult search;
+  ConnectivitySeparatorStats separation;  // exact mode
+  double presolve_seconds = 0.0;
+  double seconds = 0.0;  // whole solve, including the approximate
+                         // incumbent of exact mode
+
+  bool has_walk() const {
+    return status == PostmanStatus::kOptimal ||
+           status == PostmanStatus::kFeasible;
+  }
+  std::string BriefReport() const;
+  std::string FullReport() const;
+};
+
+PostmanSolution SolveApproximatePostman(const CoverageGraph& graph,
+                                        const PostmanSolverOptions& options);
+// `approximate` (may be null) is a solution of SolveApproximatePostman on
+// the same graph, reused as incumbent and bound instead of solving it again.
+PostmanSolution SolveExactPostman(const CoverageGraph& graph,
+                                  const PostmanSolverOptions& options,
+                                  const PostmanSolution* approximate = nullptr);
+
+}  // namespace coverwalk
