@@ -5,6 +5,9 @@ add_library(coverwalk_experiments
   experiment_config.cc
   scene_builder.cc
   mesh_info_command.cc
+  result_files.cc
+  solve_command.cc
+  walk_verifier.cc
 )
 add_library(coverwalk::experiments ALIAS coverwalk_experiments)
 target_include_directories(coverwalk_experiments PUBLIC ${PROJECT_SOURCE_DIR})

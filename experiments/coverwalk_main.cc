@@ -10,6 +10,7 @@
 #include "experiments/build_graph_command.h"
 #include "experiments/command.h"
 #include "experiments/mesh_info_command.h"
+#include "experiments/solve_command.h"
 
 #ifndef COVERWALK_VERSION
 #define COVERWALK_VERSION "unknown"
@@ -33,6 +34,7 @@ int main(int argc, char** argv) {
   CommandAction action;
   RegisterMeshInfoCommand(app, &action);
   RegisterBuildGraphCommand(app, &action);
+  RegisterSolveCommand(app, &action);
 
   try {
     app.parse(argc, argv);

@@ -5,3 +5,8 @@ add_executable(bench_observe_arc bench_observe_arc.cc)
 target_link_libraries(bench_observe_arc PRIVATE coverwalk::core benchmark::benchmark coverwalk_warnings)
 target_compile_definitions(bench_observe_arc PRIVATE
   COVERWALK_SHARED_DIR="${COVERWALK_SHARED_DIR}")
+
+# Whole-solve benchmark of the postman solvers against CBC (not Google
+# Benchmark: one run per graph is seconds to minutes).
+add_executable(bench_postman bench_postman.cc)
+target_link_libraries(bench_postman PRIVATE coverwalk::experiments coverwalk_warnings)

@@ -1,0 +1,214 @@
+#include "experiments/solve_command.h"
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "core/errors.h"
+#include "core/geometry.h"
+#include "experiments/result_files.h"
+#include "solvers/coverage_instance.h"
+
+namespace coverwalk {
+
+CoverageGraph LoadGraphOrInstance(const std::string& path) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    throw InputError(path + ": cannot open the file (it is missing or not "
+                            "readable)");
+  }
+  char magic[8] = {};
+  file.read(magic, sizeof magic);
+  if (file.gcount() == 8 && std::string(magic, 7) == "CWGRAPH") {
+    return LoadCoverageGraph(path);
+  }
+  return ReadCoverageInstance(path);
+}
+
+std::string WalkCsv(const CoverageGraph& graph, const Walk& walk) {
+  std::ostringstream out;
+  out.precision(12);
+  out << "step,arc,x,y,z,yaw_deg,pitch_deg,length_m\n";
+  auto row = [&](size_t step, int32_t arc, int32_t node, double yaw,
+                 double length) {
+    const Configuration& q = graph.nodes[static_cast<size_t>(node)];
+    out << step << "," << arc << "," << q.position.x() << ","
+        << q.position.y() << "," << q.position.z() << "," << yaw * 180.0 / kPi
+        << "," << q.pitch * 180.0 / kPi << "," << length << "\n";
+  };
+  double length = 0.0;
+  const double first_yaw =
+      walk.arcs.empty() ? 0.0
+                        : graph.arcs[static_cast<size_t>(walk.arcs[0])].yaw;
+  row(0, -1, graph.depot, first_yaw, 0.0);
+  for (size_t k = 0; k < walk.arcs.size(); ++k) {
+    const GraphArc& arc = graph.arcs[static_cast<size_t>(walk.arcs[k])];
+    length += arc.cost;
+    row(k + 1, walk.arcs[k], arc.head, arc.yaw, length);
+  }
+  return out.str();
+}
+
+void WritePostmanSolutionJson(const PostmanSolution& s, JsonWriter* json) {
+  JsonWriter& j = *json;
+  j.BeginObject();
+  j.Field("mode", PostmanModeName(s.mode));
+  j.Field("lp", LpBackendKindName(s.lp));
+  j.Field("status", PostmanStatusName(s.status));
+  j.Field("message", s.message);
+  j.Field("cost", s.has_walk() ? s.cost : std::nan(""));
+  j.Field("bound", s.bound);
+  j.Field("gap", s.has_walk() ? s.gap : std::nan(""));
+  j.Field("ip1_objective", s.ip1_objective);
+  j.Field("subtours", s.subtours);
+  j.Field("steps_in_subtours", s.subtour_steps);
+  j.Field("steps_in_path", s.total_steps);
+  j.Field("subtour_cost", s.subtour_cost);
+  j.Field("connecting_cost", s.connecting_cost);
+  j.Field("observable_targets", s.observable_targets);
+  j.Field("covered_targets", s.covered_targets);
+  j.Field("seconds", s.seconds);
+  j.Key("presolve").BeginObject();
+  j.Field("status", PostmanPresolveStatusName(s.presolve.status));
+  j.Field("usable_arcs", s.presolve.num_usable_arcs);
+  j.Field("usable_nodes", s.presolve.num_usable_nodes);
+  j.Field("rows", static_cast<int64_t>(s.presolve.rows.size()));
+  j.Field("merged_rows", s.presolve.num_merged_rows);
+  j.Field("dominated_rows", s.presolve.num_dominated_rows);
+  j.Field("unreachable_targets",
+          static_cast<int64_t>(s.presolve.unreachable_targets.size()));
+  j.Field("seconds", s.presolve_seconds);
+  j.EndObject();
+  const BranchAndCutResult& r = s.search;
+  j.Key("search").BeginObject();
+  j.Field("status", BranchAndCutStatusName(r.status));
+  j.Field("objective", r.objective);
+  j.Field("bound", r.bound);
+  j.Field("root_lp_bound", r.root_lp_bound);
+  j.Field("root_bound", r.root_bound);
+  j.Field("nodes", r.nodes);
+  j.Field("open_nodes", r.open_nodes);
+  j.Field("lp_solves", r.lp_solves);
+  j.Field("lp_iterations", r.lp_iterations);
+  j.Field("lp_failures", r.lp_failures);
+  j.Field("cut_rounds", r.cut_rounds);
+  j.Field("cuts_added", r.cuts_added);
+  j.Field("heuristic_solutions", r.heuristic_solutions);
+  j.Field("seconds", r.seconds);
+  j.Field("lp_seconds", r.lp_seconds);
+  j.Field("separation_seconds", r.separation_seconds);
+  j.Field("heuristic_seconds", r.heuristic_seconds);
+  j.EndObject();
+  j.EndObject();
+}
+
+int RunSolve(const SolveArgs& args, std::ostream& out) {
+  if (args.mode != "exact" && args.mode != "approx" && args.mode != "both") {
+    throw InputError("--mode: '" + args.mode +
+                     "' is not a mode (accepted: exact, approx, both)");
+  }
+  PostmanSolverOptions options;
+  try {
+    options.lp = ParseLpBackendKind(args.lp);
+  } catch (const InputError& e) {
+    throw InputError(std::string("--lp: ") + e.what());
+  }
+  if (!(args.time_limit > 0.0)) {
+    throw InputError("--time-limit: " + std::to_string(args.time_limit) +
+                     " is out of range (accepted: seconds > 0)");
+  }
+  if (!(args.gap >= 0.0 && args.gap < 1.0)) {
+    throw InputError("--gap: " + std::to_string(args.gap) +
+                     " is out of range (accepted: 0 <= gap < 1, e.g. 0.01 "
+                     "for 1%)");
+  }
+  options.search.time_limit_seconds = args.time_limit;
+  options.search.relative_gap = args.gap;
+  options.search.verbosity = args.quiet ? 0 : 1;
+
+  const CoverageGraph graph = LoadGraphOrInstance(args.input);
+  EnsureDirectory(args.out);
+
+  std::vector<PostmanSolution> solutions;
+  const bool want_approx = args.mode != "exact";
+  const bool want_exact = args.mode != "approx";
+  PostmanSolution approx;
+  if (want_approx || options.use_approximate_incumbent) {
+    approx = SolveApproximatePostman(graph, options);
+    if (want_approx) {
+      out << approx.BriefReport() << "\n";
+      solutions.push_back(approx);
+    }
+  }
+  if (want_exact) {
+    PostmanSolution exact = SolveExactPostman(graph, options, &approx);
+    out << exact.BriefReport() << "\n";
+    solutions.push_back(std::move(exact));
+  }
+
+  for (const PostmanSolution& s : solutions) {
+    if (!s.has_walk()) continue;
+    const std::string path =
+        args.out + "/walk_" + PostmanModeName(s.mode) + ".csv";
+    WriteFileAtomically(path, WalkCsv(graph, s.walk));
+  }
+  JsonWriter json;
+  json.BeginObject();
+  json.Field("format", "coverwalk-solve-summary");
+  json.Field("version", int64_t{1});
+  json.Field("input", args.input);
+  json.Key("graph").BeginObject();
+  json.Field("nodes", graph.num_nodes());
+  json.Field("arcs", graph.num_arcs());
+  json.Field("targets", graph.num_targets);
+  json.Field("observable_targets", graph.CountObservedTargets());
+  json.Field("depot", graph.depot);
+  json.EndObject();
+  json.Key("options").BeginObject();
+  json.Field("lp", args.lp);
+  json.Field("time_limit_seconds", args.time_limit);
+  json.Field("relative_gap", args.gap);
+  json.EndObject();
+  for (const PostmanSolution& s : solutions) {
+    json.Key(PostmanModeName(s.mode));
+    WritePostmanSolutionJson(s, &json);
+  }
+  json.EndObject();
+  WriteFileAtomically(args.out + "/summary.json", json.Finish());
+  out << "results written to " << args.out << "/summary.json\n";
+  out.flush();
+  return kExitOk;
+}
+
+void RegisterSolveCommand(CLI::App& app, CommandAction* action) {
+  auto args = std::make_shared<SolveArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "solve",
+      "Solve the postman problem (approximate: IP (1) + Algorithm 5; exact: "
+      "branch-and-cut with connectivity cuts) on a coverage graph or "
+      "instance");
+  sub->add_option("input", args->input,
+                  "Coverage graph (.cwg) or coverage instance (text)")
+      ->required();
+  sub->add_option("-o,--out", args->out, "Output directory")->required();
+  sub->add_option("--mode", args->mode, "exact, approx or both")
+      ->capture_default_str();
+  sub->add_option("--lp", args->lp, "LP backend: ipopt or clp")
+      ->capture_default_str();
+  sub->add_option("--time-limit", args->time_limit,
+                  "Seconds per mode's branch-and-cut")
+      ->capture_default_str();
+  sub->add_option("--gap", args->gap,
+                  "Relative gap at which the search stops (0.01 = 1%)")
+      ->capture_default_str();
+  sub->add_flag("-q,--quiet", args->quiet, "No progress lines on stderr");
+  sub->callback([args, action] {
+    *action = [args] { return RunSolve(*args, std::cout); };
+  });
+}
+
+}  // namespace coverwalk

@@ -1,0 +1,54 @@
+// `coverwalk solve <graph.cwg | instance.txt> --out DIR [--mode
+//  exact|approx|both] [--lp ipopt|clp] [--time-limit S] [--gap G] [--quiet]`:
+// solves the postman problem on a saved coverage graph (build-graph) or a
+// plain-text coverage instance (solvers/coverage_instance.h; the file type
+// is recognised by its first bytes) and writes into DIR
+//   summary.json        cost, bound, gap, status, times and counts per mode;
+//   walk_approx.csv     one row per waypoint of the approximate walk,
+//   walk_exact.csv      and of the exact walk (see WalkCsv).
+// Files are written atomically; a mode without a walk writes no walk file.
+// Progress lines of the branch-and-cut go to stderr unless --quiet.
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "core/coverage_graph.h"
+#include "experiments/command.h"
+#include "solvers/postman_solver.h"
+#include "solvers/walk.h"
+
+namespace CLI {
+class App;
+}  // namespace CLI
+
+namespace coverwalk {
+
+struct SolveArgs {
+  std::string input;
+  std::string out;            // output directory
+  std::string mode = "both";  // exact | approx | both
+  std::string lp = "clp";     // ipopt | clp
+  double time_limit = 60.0;   // s per mode's branch-and-cut, > 0
+  double gap = 1e-6;          // relative gap at which to stop, [0, 1)
+  bool quiet = false;
+};
+
+void RegisterSolveCommand(CLI::App& app, CommandAction* action);
+int RunSolve(const SolveArgs& args, std::ostream& out);
+
+// Loads a .cwg graph (by its "CWGRAPH" magic) or a coverage instance.
+CoverageGraph LoadGraphOrInstance(const std::string& path);
+
+// The waypoints of `walk`: a header line
+//   step,arc,x,y,z,yaw_deg,pitch_deg,length_m
+// then row 0 at the depot (arc -1, yaw of the first arc) and one row per
+// arc at its head (the arc id, its yaw, the head's pitch, the cumulative
+// cost). Positions are the graph's node positions.
+std::string WalkCsv(const CoverageGraph& graph, const Walk& walk);
+
+// The per-mode block of summary.json (an object).
+class JsonWriter;
+void WritePostmanSolutionJson(const PostmanSolution& s, JsonWriter* json);
+
+}  // namespace coverwalk
