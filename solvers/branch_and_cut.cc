@@ -186,6 +186,10 @@ bool BranchAndCutOptions::IsValid(std::string* error) const {
     return fail("cut_age_limit = " + std::to_string(cut_age_limit) +
                 " must be >= 1");
   }
+  if (strong_branching_candidates < 0 || strong_branching_reliability < 0) {
+    return fail("strong_branching_candidates and "
+                "strong_branching_reliability must be >= 0");
+  }
   if (heuristic_frequency < 1) {
     return fail("heuristic_frequency = " +
                 std::to_string(heuristic_frequency) + " must be >= 1");
@@ -247,8 +251,9 @@ std::string BranchAndCutResult::FullReport() const {
   out << "  root LP bound " << FormatValue(root_lp_bound)
       << ", root bound after cuts " << FormatValue(root_bound) << "\n";
   out << "  nodes " << nodes << " (open " << open_nodes << ", max depth "
-      << max_depth << "), LPs " << lp_solves << " (" << lp_iterations
-      << " iterations, " << lp_failures << " failures)\n";
+      << max_depth << "), LPs " << lp_solves << " (" << strong_branching_lps
+      << " strong branching, " << lp_iterations << " iterations, "
+      << lp_failures << " failures)\n";
   out << "  cuts: " << cut_rounds << " rounds, " << cuts_added
       << " separated, " << cuts_from_pool << " from the pool, "
       << cuts_removed << " aged out; " << lazy_rejections
@@ -309,7 +314,12 @@ class BranchAndCut::Impl {
   int32_t ReaddPoolCuts(std::span<const double> x);
   void AgeCuts(const LpResult& lp);
   void ReducedCostFixing();
-  int32_t SelectBranchColumn(std::span<const double> x) const;
+  // Branching column at an LP point of bound `bound` (reliability
+  // branching: strong branching on unreliable candidates).
+  int32_t SelectBranchColumn(std::span<const double> x, double bound);
+  // The bound of the LP with column `col` restricted to [lo, hi] (+inf if
+  // infeasible, NaN if the LP failed); restores the bounds.
+  double ProbeBound(int32_t col, double lo, double hi);
   void UpdatePseudocost(const Node& node, double bound);
   double GlobalBound() const;
   void Log(bool force, const char* event);
@@ -701,11 +711,34 @@ void BranchAndCut::Impl::AgeCuts(const LpResult& lp) {
   result_.cuts_removed += static_cast<int64_t>(remove.size());
 }
 
-int32_t BranchAndCut::Impl::SelectBranchColumn(
-    std::span<const double> x) const {
-  int32_t best = -1;
+double BranchAndCut::Impl::ProbeBound(int32_t col, double lo, double hi) {
+  const double old_lo = cur_lo_[col], old_hi = cur_hi_[col];
+  backend_->SetColumnBounds(col, std::max(lo, old_lo), std::min(hi, old_hi));
+  const LpResult lp = backend_->Solve();
+  backend_->SetColumnBounds(col, old_lo, old_hi);
+  ++result_.lp_solves;
+  ++result_.strong_branching_lps;
+  result_.lp_iterations += lp.iterations;
+  result_.lp_seconds += lp.seconds;
+  if (lp.status == LpStatus::kInfeasible) return kInf;
+  if (!lp.optimal()) return std::numeric_limits<double>::quiet_NaN();
+  return RoundBound(backend_->kind() == LpBackendKind::kClp
+                        ? lp.objective
+                        : SafeLpDualBound(backend_->model(), lp,
+                                          10.0 * backend_->options()
+                                                     .dual_tolerance));
+}
+
+int32_t BranchAndCut::Impl::SelectBranchColumn(std::span<const double> x,
+                                               double bound) {
+  struct Candidate {
+    int32_t col;
+    double f;
+    double score;
+    bool reliable;
+  };
+  std::vector<Candidate> candidates;
   int32_t best_class = std::numeric_limits<int32_t>::min();
-  double best_score = -1.0;
   const double avg =
       pc_total_count_ > 0 ? pc_total_sum_ / pc_total_count_ : 1.0;
   for (int32_t j = 0; j < n(); ++j) {
@@ -717,17 +750,70 @@ int32_t BranchAndCut::Impl::SelectBranchColumn(
     }
     const int32_t cls = problem_.branch_priority[j];
     if (cls < best_class) continue;
+    if (cls > best_class) {
+      candidates.clear();
+      best_class = cls;
+    }
     const double down_pc =
         pc_count_[0][j] > 0 ? pc_sum_[0][j] / pc_count_[0][j] : avg;
     const double up_pc =
         pc_count_[1][j] > 0 ? pc_sum_[1][j] / pc_count_[1][j] : avg;
-    const double down = std::max(down_pc * f, 1e-6);
-    const double up = std::max(up_pc * (1.0 - f), 1e-6);
-    const double score = down * up;
-    if (cls > best_class || score > best_score) {
-      best = j;
-      best_class = cls;
-      best_score = score;
+    const double score =
+        std::max(down_pc * f, 1e-6) * std::max(up_pc * (1.0 - f), 1e-6);
+    const bool reliable =
+        std::min(pc_count_[0][j], pc_count_[1][j]) >=
+        options_.strong_branching_reliability;
+    candidates.push_back({j, f, score, reliable});
+  }
+  if (candidates.empty()) return -1;
+  // Strong branching on the unreliable candidates with the best scores
+  // (ties: most fractional, then lowest column).
+  std::vector<size_t> unreliable;
+  for (size_t k = 0; k < candidates.size(); ++k) {
+    if (!candidates[k].reliable) unreliable.push_back(k);
+  }
+  std::sort(unreliable.begin(), unreliable.end(), [&](size_t p, size_t q) {
+    const Candidate& a = candidates[p];
+    const Candidate& b = candidates[q];
+    if (a.score != b.score) return a.score > b.score;
+    const double fa = std::min(a.f, 1.0 - a.f), fb = std::min(b.f, 1.0 - b.f);
+    if (fa != fb) return fa > fb;
+    return a.col < b.col;
+  });
+  const size_t probes = std::min(
+      unreliable.size(),
+      static_cast<size_t>(options_.strong_branching_candidates));
+  const double big = 1e6 * std::max(1.0, std::abs(bound));
+  for (size_t p = 0; p < probes; ++p) {
+    if (SecondsSince(start_) >= options_.time_limit_seconds) break;
+    Candidate& c = candidates[unreliable[p]];
+    const double v = x[c.col];
+    const double down = ProbeBound(c.col, -kInf, std::floor(v));
+    const double up = ProbeBound(c.col, std::ceil(v), kInf);
+    if (std::isnan(down) || std::isnan(up)) continue;
+    const double gain_down = std::isfinite(down) ? std::max(0.0, down - bound)
+                                                 : big;
+    const double gain_up = std::isfinite(up) ? std::max(0.0, up - bound) : big;
+    if (std::isfinite(down)) {
+      pc_sum_[0][c.col] += gain_down / c.f;
+      ++pc_count_[0][c.col];
+      pc_total_sum_ += gain_down / c.f;
+      ++pc_total_count_;
+    }
+    if (std::isfinite(up)) {
+      pc_sum_[1][c.col] += gain_up / (1.0 - c.f);
+      ++pc_count_[1][c.col];
+      pc_total_sum_ += gain_up / (1.0 - c.f);
+      ++pc_total_count_;
+    }
+    c.score = std::max(gain_down, 1e-6) * std::max(gain_up, 1e-6);
+  }
+  int32_t best = -1;
+  double best_score = -1.0;
+  for (const Candidate& c : candidates) {
+    if (c.score > best_score) {
+      best = c.col;
+      best_score = c.score;
     }
   }
   return best;
@@ -844,8 +930,13 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
       return NodeOutcome::kPruned;
     }
     AgeCuts(lp);
-    const double lp_bound = RoundBound(SafeLpDualBound(
-        backend_->model(), lp, 10.0 * backend_->options().dual_tolerance));
+    // Clp returns a vertex with exact objective; Ipopt a near-optimal
+    // interior point, whose safe bound is the dual objective D(y).
+    const double lp_bound = RoundBound(
+        backend_->kind() == LpBackendKind::kClp
+            ? lp.objective
+            : SafeLpDualBound(backend_->model(), lp,
+                              10.0 * backend_->options().dual_tolerance));
     bound = std::max(node->bound, lp_bound);
     if (first_solve) {
       UpdatePseudocost(*node, lp_bound);
@@ -883,15 +974,24 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
       continue;
     }
 
-    if (root || result_.nodes % options_.heuristic_frequency == 0) {
+    // Heuristic: at the root every heuristic_frequency cut rounds, at
+    // other nodes on the first LP of every heuristic_frequency-th node.
+    const bool run_heuristic =
+        root ? rounds % options_.heuristic_frequency == 0
+             : rounds == 0 &&
+                   result_.nodes % options_.heuristic_frequency == 0;
+    if (run_heuristic) {
       RunHeuristic(lp.x);
       if (PrunedByBound(bound)) return NodeOutcome::kPruned;
     }
-    bound_history.push_back(bound);
+    bound_history.push_back(bound_history.empty()
+                                ? bound
+                                : std::max(bound, bound_history.back()));
     const size_t h = bound_history.size();
     const bool tailing =
         h > static_cast<size_t>(options_.tailing_off_rounds) &&
-        bound - bound_history[h - 1 - options_.tailing_off_rounds] <
+        bound_history[h - 1] -
+                bound_history[h - 1 - options_.tailing_off_rounds] <
             options_.tailing_off_relative_gain *
                 std::max(1.0, std::abs(bound));
     if (rounds >= max_rounds || tailing) break;
@@ -909,6 +1009,10 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
     Log(false, "cuts");
   }
   if (root) {
+    if (rounds % options_.heuristic_frequency != 0) {
+      RunHeuristic(lp.x);
+      if (PrunedByBound(bound)) return NodeOutcome::kPruned;
+    }
     result_.root_bound = bound;
     have_root_ = true;
     root_bound_ = bound;
@@ -918,7 +1022,7 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
   }
   node->bound = bound;
 
-  const int32_t col = SelectBranchColumn(lp.x);
+  const int32_t col = SelectBranchColumn(lp.x, bound);
   CW_CHECK(col >= 0, "BranchAndCut: fractional point without a branch column");
   const double v = lp.x[col];
   const double f = v - std::floor(v);

@@ -16,8 +16,9 @@
 // open list; a dive ends when a node is pruned or integral, and the next
 // node is the open one with the lowest bound. Branching: among the fractional
 // integer columns of the highest `branch_priority` class, the one with the
-// best pseudocost score (product of the estimated down and up objective
-// gains; columns without history use their fractionality, scaled by the
+// best score, the product of the down and up bound gains: measured by
+// strong branching for unreliable candidates (reliability branching),
+// estimated by pseudocosts for the others (columns without history use the
 // average pseudocost); ties by lowest column.
 //
 // Per node: apply the node's column bounds (as changes against the
@@ -32,8 +33,9 @@
 //      callbacks->SeparateFractional; stop on no cuts, on `max_cut_rounds`,
 //      or on tailing-off (bound gain below `tailing_off_relative_gain` over
 //      `tailing_off_rounds` rounds);
-//   4. primal heuristic (callbacks->Heuristic) at the root after every cut
-//      round and then every `heuristic_frequency` nodes;
+//   4. primal heuristic (callbacks->Heuristic) at the root every
+//      `heuristic_frequency` cut rounds and on its last LP, then on the
+//      first LP of every `heuristic_frequency`-th node;
 //   5. branch.
 // Cuts are global (valid for every node): once separated they stay in a
 // pool; rows that stay slack for `cut_age_limit` consecutive LP solves are
@@ -116,10 +118,19 @@ struct BranchAndCutOptions {
   // Tailing-off: stop separating when the bound rose by less than this
   // fraction (of max(1, |bound|)) over the last `tailing_off_rounds` rounds.
   double tailing_off_relative_gain = 1e-3;  // >= 0
-  int32_t tailing_off_rounds = 3;           // >= 1
+  int32_t tailing_off_rounds = 10;          // >= 1
   // Consecutive slack LP solves after which a cut row leaves the LP. >= 1.
-  int32_t cut_age_limit = 8;
-  // Run callbacks->Heuristic every this many nodes (and at the root). >= 1.
+  int32_t cut_age_limit = 20;
+  // Reliability branching: a candidate whose pseudocosts have fewer than
+  // `strong_branching_reliability` observations in either direction is
+  // unreliable; up to `strong_branching_candidates` unreliable ones (best
+  // pseudocost score first) are strong-branched: both child LPs are
+  // solved, their bound gains initialise the pseudocosts and give the
+  // score. 0 candidates = pure pseudocost branching. Both >= 0.
+  int32_t strong_branching_candidates = 8;
+  int32_t strong_branching_reliability = 1;
+  // Run callbacks->Heuristic every this many nodes, and every this many
+  // cut rounds at the root. >= 1.
   int32_t heuristic_frequency = 10;
   // Reduced-cost fixing at the root whenever the incumbent improves.
   bool reduced_cost_fixing = true;
@@ -161,6 +172,7 @@ struct BranchAndCutResult {
   int64_t lp_solves = 0;
   int64_t lp_iterations = 0;
   int64_t lp_failures = 0;
+  int64_t strong_branching_lps = 0;  // included in lp_solves
   int64_t cut_rounds = 0;
   int64_t cuts_added = 0;     // separated (new pool entries)
   int64_t cuts_from_pool = 0;  // re-added from the pool

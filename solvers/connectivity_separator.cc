@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <set>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -70,6 +71,10 @@ bool ConnectivitySeparatorOptions::IsValid(std::string* error) const {
         << " must be in (0, 0.1]";
     return fail(out.str());
   }
+  if (greedy_set_size < 0) {
+    return fail("greedy_set_size = " + std::to_string(greedy_set_size) +
+                " must be >= 0");
+  }
   if (max_flow_runs_per_round < 0) {
     return fail("max_flow_runs_per_round = " +
                 std::to_string(max_flow_runs_per_round) + " must be >= 0");
@@ -85,6 +90,13 @@ ConnectivitySeparator::ConnectivitySeparator(
   if (!options_.IsValid(&error)) throw InputError(error);
   CW_CHECK(mip_.exact && mip_.num_arcs == graph_.num_arcs(),
            "ConnectivitySeparator: needs the exact model of `graph`");
+  out_arcs_.resize(static_cast<size_t>(graph_.num_nodes()));
+  in_arcs_.resize(static_cast<size_t>(graph_.num_nodes()));
+  for (int32_t a = 0; a < graph_.num_arcs(); ++a) {
+    const GraphArc& arc = graph_.arcs[static_cast<size_t>(a)];
+    out_arcs_[static_cast<size_t>(arc.tail)].push_back(a);
+    in_arcs_[static_cast<size_t>(arc.head)].push_back(a);
+  }
 }
 
 int32_t ConnectivitySeparator::SupportComponents(
@@ -171,9 +183,13 @@ int32_t ConnectivitySeparator::CutsForSet(std::span<const double> x,
       }
     }
     std::sort(violated.begin(), violated.end());
-    const size_t take = std::min(
-        violated.size(), static_cast<size_t>(options_.max_group_cuts_per_set));
-    for (size_t k = 0; k < take; ++k) {
+    // Rows entirely inside T(S) all give the same cut x(delta+(S)) >= 1:
+    // emit it once.
+    bool plain_cut_added = false;
+    int32_t group_added = 0;
+    for (size_t k = 0; k < violated.size() &&
+                       group_added < options_.max_group_cuts_per_set;
+         ++k) {
       LpRow row;
       row.lo = 1.0;
       row.terms = out_terms;
@@ -186,12 +202,100 @@ int32_t ConnectivitySeparator::CutsForSet(std::span<const double> x,
         }
         row.terms.push_back({a, 1.0});
       }
+      if (row.terms.size() == out_terms.size()) {
+        if (plain_cut_added) continue;
+        plain_cut_added = true;
+      }
       cuts->push_back(std::move(row));
       ++stats_.group_cuts;
       ++added;
+      ++group_added;
     }
   }
   return added;
+}
+
+void ConnectivitySeparator::GrowSets(std::span<const double> x, int32_t home,
+                                     const std::vector<int32_t>& component,
+                                     std::set<std::vector<int32_t>>* tried,
+                                     std::vector<LpRow>* cuts, size_t first) {
+  const int32_t n = graph_.num_nodes();
+  const double tol = options_.violation_tolerance;
+  std::vector<uint8_t> in_set(static_cast<size_t>(n), 0);
+  std::vector<double> score(static_cast<size_t>(n), 0.0);
+  std::vector<int32_t> touched;
+  std::vector<int32_t> members;
+  for (int32_t start = 0; start < n; ++start) {
+    if (start == graph_.depot ||
+        component[static_cast<size_t>(start)] != home) {
+      continue;
+    }
+    members.assign(1, start);
+    in_set[static_cast<size_t>(start)] = 1;
+    double out_value = 0.0;
+    double max_y = 0.0;
+    auto add_node = [&](int32_t v) {
+      for (const int32_t a : out_arcs_[static_cast<size_t>(v)]) {
+        const int32_t w = graph_.arcs[static_cast<size_t>(a)].head;
+        const int32_t y = mip_.usage_column[static_cast<size_t>(a)];
+        if (y >= 0) max_y = std::max(max_y, x[y]);
+        if (!in_set[static_cast<size_t>(w)]) {
+          out_value += x[a];
+          if (x[a] > options_.support_tolerance) {
+            if (score[static_cast<size_t>(w)] == 0.0) touched.push_back(w);
+            score[static_cast<size_t>(w)] += x[a];
+          }
+        }
+      }
+      for (const int32_t a : in_arcs_[static_cast<size_t>(v)]) {
+        const int32_t u = graph_.arcs[static_cast<size_t>(a)].tail;
+        if (u == v) continue;
+        if (in_set[static_cast<size_t>(u)]) {
+          out_value -= x[a];  // was leaving S, now inside
+        } else if (x[a] > options_.support_tolerance) {
+          if (score[static_cast<size_t>(u)] == 0.0) touched.push_back(u);
+          score[static_cast<size_t>(u)] += x[a];
+        }
+      }
+    };
+    add_node(start);
+    while (true) {
+      if (max_y - out_value > tol || out_value < 1.0 - tol) {
+        std::vector<int32_t> sorted = members;
+        std::sort(sorted.begin(), sorted.end());
+        if (tried->count(sorted) == 0) {
+          CutsForSet(x, in_set, out_value, cuts);
+          tried->insert(std::move(sorted));
+          if (cuts->size() - first >=
+              static_cast<size_t>(options_.max_cuts_per_round)) {
+            break;
+          }
+        }
+      }
+      if (static_cast<int32_t>(members.size()) >= options_.greedy_set_size) {
+        break;
+      }
+      int32_t best = -1;
+      for (const int32_t w : touched) {
+        if (in_set[static_cast<size_t>(w)] || w == graph_.depot) continue;
+        if (best < 0 || score[static_cast<size_t>(w)] >
+                            score[static_cast<size_t>(best)]) {
+          best = w;
+        }
+      }
+      if (best < 0) break;
+      in_set[static_cast<size_t>(best)] = 1;
+      members.push_back(best);
+      add_node(best);
+    }
+    for (const int32_t v : members) in_set[static_cast<size_t>(v)] = 0;
+    for (const int32_t w : touched) score[static_cast<size_t>(w)] = 0.0;
+    touched.clear();
+    if (cuts->size() - first >=
+        static_cast<size_t>(options_.max_cuts_per_round)) {
+      return;
+    }
+  }
 }
 
 bool ConnectivitySeparator::SeparateIntegral(std::span<const double> x,
@@ -241,24 +345,48 @@ void ConnectivitySeparator::SeparateFractional(std::span<const double> x,
   ++stats_.fractional_calls;
   const size_t first = cuts->size();
   const int32_t n = graph_.num_nodes();
-  std::vector<int32_t> component;
-  const int32_t count =
-      SupportComponents(x, options_.support_tolerance, &component);
-  const int32_t home = component[static_cast<size_t>(graph_.depot)];
   std::vector<uint8_t> in_set(static_cast<size_t>(n));
-  for (int32_t c = 0; c < count; ++c) {
-    if (c == home) continue;
-    for (size_t i = 0; i < in_set.size(); ++i) in_set[i] = component[i] == c;
-    CutsForSet(x, in_set, 0.0, cuts);
+  // Components of the support and of the arcs above a few thresholds: each
+  // component S without the depot is a candidate set (x(delta+(S)) is 0 for
+  // the support and small above a threshold). Sets seen at a lower
+  // threshold are not tried again.
+  std::vector<int32_t> component;
+  std::set<std::vector<int32_t>> tried;
+  int32_t home = -1;
+  std::vector<int32_t> support_component;
+  for (const double threshold : {options_.support_tolerance, 0.3, 0.7}) {
+    const int32_t count = SupportComponents(x, threshold, &component);
+    const int32_t depot_component = component[static_cast<size_t>(graph_.depot)];
+    if (threshold == options_.support_tolerance) {
+      home = depot_component;
+      support_component = component;
+    }
+    for (int32_t c = 0; c < count; ++c) {
+      if (c == depot_component) continue;
+      std::vector<int32_t> members;
+      for (int32_t i = 0; i < n; ++i) {
+        if (component[static_cast<size_t>(i)] == c) members.push_back(i);
+      }
+      if (tried.count(members) > 0) continue;
+      std::fill(in_set.begin(), in_set.end(), 0);
+      for (const int32_t i : members) in_set[static_cast<size_t>(i)] = 1;
+      tried.insert(std::move(members));
+      CutsForSet(x, in_set, 0.0, cuts);
+      if (cuts->size() - first >=
+          static_cast<size_t>(options_.max_cuts_per_round)) {
+        return;
+      }
+    }
+  }
+  component = std::move(support_component);
+  if (home >= 0 && options_.greedy_set_size > 0) {
+    GrowSets(x, home, component, &tried, cuts, first);
     if (cuts->size() - first >=
         static_cast<size_t>(options_.max_cuts_per_round)) {
       return;
     }
   }
-  if (cuts->size() > first || home < 0 ||
-      options_.max_flow_runs_per_round == 0) {
-    return;
-  }
+  if (home < 0 || options_.max_flow_runs_per_round == 0) return;
 
   // Max-flow from each support node to the depot on capacities x.
   std::vector<int32_t> vertex(static_cast<size_t>(n), -1);
@@ -280,7 +408,7 @@ void ConnectivitySeparator::SeparateFractional(std::span<const double> x,
     if (arc.tail == arc.head) continue;
     const int32_t u = vertex[static_cast<size_t>(arc.tail)];
     const int32_t v = vertex[static_cast<size_t>(arc.head)];
-    CW_CHECK(u >= 0 && v >= 0, "ConnectivitySeparator: support arc outside");
+    if (u < 0 || v < 0) continue;  // another component (cut above)
     const auto e = boost::add_edge(u, v, g).first;
     const auto r = boost::add_edge(v, u, g).first;
     capacity[e] = x[a];

@@ -22,8 +22,9 @@
 // in q0's component has y_a > 0 on some used arc a outside it).
 //
 // Fractional points (SeparateFractional): first the components of the
-// support {x_a > support_tolerance} as above (x(delta+(S)) = 0). If they
-// give nothing: for the support nodes i != q0 in order of decreasing
+// support {x_a > support_tolerance} and of {x_a > 0.3} and {x_a > 0.7}
+// (candidate sets S without q0); then small sets grown greedily from every
+// support node (greedy_set_size); then for the support nodes i != q0 in order of decreasing
 // w_i = max_{tail(a) = i} y_a, a max-flow from i to q0 (Boost.Graph
 // push-relabel, capacities x_a); when it is below w_i by more than the
 // violation tolerance, S = the nodes reachable from i in the residual
@@ -33,6 +34,7 @@
 #pragma once
 
 #include <cstdint>
+#include <set>
 #include <span>
 #include <string>
 #include <vector>
@@ -52,6 +54,10 @@ struct ConnectivitySeparatorOptions {
   double support_tolerance = 1e-6;
   // Cuts violated by less than this are not returned. In (0, 0.1].
   double violation_tolerance = 1e-6;
+  // Greedy small sets: from every support node, grow S by the neighbour
+  // most strongly connected to it (x in both directions), up to this many
+  // nodes, trying the cuts of every S on the way. 0 = off. >= 0.
+  int32_t greedy_set_size = 8;
   // Max-flow runs per fractional round (0 = components only). >= 0.
   int32_t max_flow_runs_per_round = 1000000;
 
@@ -93,10 +99,16 @@ class ConnectivitySeparator {
   int32_t SupportComponents(std::span<const double> x, double threshold,
                             std::vector<int32_t>* component) const;
 
+  void GrowSets(std::span<const double> x, int32_t home,
+                const std::vector<int32_t>& component,
+                std::set<std::vector<int32_t>>* tried,
+                std::vector<LpRow>* cuts, size_t first);
+
   const CoverageGraph& graph_;
   const PostmanMip& mip_;
   ConnectivitySeparatorOptions options_;
   ConnectivitySeparatorStats stats_;
+  std::vector<std::vector<int32_t>> out_arcs_, in_arcs_;
 };
 
 }  // namespace coverwalk
