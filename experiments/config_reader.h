@@ -78,6 +78,10 @@ struct Range {
   static Range OpenClosed(double lo, double hi) {
     return {lo, hi, false, true};
   }
+  // lo <= x < hi.
+  static Range ClosedOpen(double lo, double hi) {
+    return {lo, hi, true, false};
+  }
 
   bool Contains(double x) const;
   // The range as an inequality on `name`, e.g. "0 < max_incidence_deg <= 90".

@@ -108,6 +108,35 @@ void ReadPlanner(ConfigMap& root, RoadmapOptions* planner) {
   Validate(*planner, *map);
 }
 
+void ReadSolver(ConfigMap& root, PostmanSolverOptions* solver) {
+  std::optional<ConfigMap> map = root.FindMap("solver");
+  if (!map) return;
+  map->ReadEnum("lp",
+                {{"clp", LpBackendKind::kClp}, {"ipopt", LpBackendKind::kIpopt}},
+                &solver->lp);
+  map->Read("time_limit", &solver->search.time_limit_seconds, Range::Above(0));
+  map->Read("relative_gap", &solver->search.relative_gap,
+            Range::ClosedOpen(0, 1));
+  int nodes = 0;
+  if (map->Read("node_limit", &nodes, Range::AtLeast(1))) {
+    solver->search.node_limit = nodes;
+  }
+  map->Read("presolve_rows", &solver->presolve_rows);
+  map->Read("use_approximate_incumbent", &solver->use_approximate_incumbent);
+  map->Read("max_cut_rounds_root", &solver->search.max_cut_rounds_root,
+            Range::AtLeast(0));
+  map->Read("max_cut_rounds_node", &solver->search.max_cut_rounds_node,
+            Range::AtLeast(0));
+  map->Read("strong_branching_candidates",
+            &solver->search.strong_branching_candidates, Range::AtLeast(0));
+  map->Read("usage_cuts", &solver->connectivity.usage_cuts);
+  map->Read("group_cutset_cuts", &solver->connectivity.group_cutset_cuts);
+  bool log = solver->search.verbosity > 0;
+  if (map->Read("log", &log)) solver->search.verbosity = log ? 1 : 0;
+  map->Finish();
+  Validate(*solver, *map);
+}
+
 void ReadVehicle(ConfigMap& root, VehicleOptions* vehicle) {
   std::optional<ConfigMap> map = root.FindMap("vehicle");
   if (!map) return;
@@ -386,7 +415,8 @@ ExperimentConfig LoadExperimentConfig(
   ConfigMap root = document.Root();
   // Unknown sections first: a misspelt section name is the likelier mistake.
   for (std::string_view section :
-       {"seed", "structure", "vehicle", "sonar", "cspace", "start", "planner"}) {
+       {"seed", "structure", "vehicle", "sonar", "cspace", "start", "planner",
+        "solver"}) {
     root.Has(section);
   }
   root.Finish();
@@ -397,6 +427,7 @@ ExperimentConfig LoadExperimentConfig(
   ReadSonar(root, &config.sonar);
   ReadPlanner(root, &config.planner);
   config.planner.seed = config.seed;
+  ReadSolver(root, &config.solver);
   config.cspace = ReadCspace(root);
   config.start = ReadStart(root, config.cspace);
   return config;

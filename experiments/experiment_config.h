@@ -93,7 +93,19 @@
 //       front_weight: 1.0
 //       max_iterations: 50
 //
-// The section `solver:` is not accepted yet (a later issue).
+//   solver:                      # the postman solvers (solvers/postman_solver.h)
+//     lp: clp                    # LP backend: clp | ipopt
+//     time_limit: 60             # s, each mode's branch-and-cut
+//     relative_gap: 1e-6         # stop at this gap, 0 <= x < 1
+//     node_limit: ...            # branch-and-bound nodes (default: none)
+//     presolve_rows: true        # merge identical, drop dominated rows
+//     use_approximate_incumbent: true  # exact mode starts from approx
+//     max_cut_rounds_root: 100
+//     max_cut_rounds_node: 10
+//     strong_branching_candidates: 8   # 0 = pseudocosts only
+//     usage_cuts: true           # x(delta+(S)) >= y_a
+//     group_cutset_cuts: true    # x(delta+(S)) + x(R outside S) >= 1
+//     log: false                 # branch-and-cut progress lines on stderr
 #pragma once
 
 #include <cstdint>
@@ -109,6 +121,7 @@
 #include "core/sonar_model.h"
 #include "core/structure.h"
 #include "core/vehicle_model.h"
+#include "solvers/postman_solver.h"
 
 namespace coverwalk {
 
@@ -156,6 +169,8 @@ struct ExperimentConfig {
   std::optional<Configuration> start;
   // The roadmap builder (section planner:); its seed is the top-level seed.
   RoadmapOptions planner;
+  // The postman solvers (section solver:).
+  PostmanSolverOptions solver;
 };
 
 // Reads, overrides ("key.path=value", applied to the YAML tree before any

@@ -283,9 +283,7 @@ TEST(ExperimentConfig, OutOfRangeValueNamesTheAcceptedRange) {
 TEST(ExperimentConfig, UnknownSectionIsAnError) {
   EXPECT_EQ(LoadError(std::string(kMinimal) + "plotting: {k: 10}\n"),
             "CONFIG: plotting: unknown key (accepted: seed, structure, "
-            "vehicle, sonar, cspace, start, planner)");
-  EXPECT_TRUE(StartsWith(LoadError(std::string(kMinimal) + "solver: {}\n"),
-                         "CONFIG: solver: unknown key"));
+            "vehicle, sonar, cspace, start, planner, solver)");
   EXPECT_TRUE(StartsWith(LoadError(std::string(kMinimal) + "sonr: {}\n"),
                          "CONFIG: sonr: unknown key; did you mean 'sonar'?"));
 }
@@ -498,6 +496,45 @@ TEST(BuildScene, ObstaclePartsCarryNoNodes) {
   EXPECT_EQ(built.structure.size(), 482);
   // The obstacle sphere was moved by its transform.
   EXPECT_NEAR(built.parts[1].topology.bounds.Center().x(), 20.0, 1e-9);
+}
+
+
+TEST(ExperimentConfig, SolverSectionMapsOntoPostmanSolverOptions) {
+  TempDir dir;
+  const ExperimentConfig defaults = LoadWith(dir, "");
+  EXPECT_EQ(defaults.solver.lp, LpBackendKind::kClp);
+  const ExperimentConfig config = LoadWith(
+      dir,
+      "solver:\n  lp: ipopt\n  time_limit: 12.5\n  relative_gap: 0.01\n"
+      "  node_limit: 40\n  presolve_rows: false\n  usage_cuts: false\n"
+      "  strong_branching_candidates: 0\n  log: true\n");
+  EXPECT_EQ(config.solver.lp, LpBackendKind::kIpopt);
+  EXPECT_EQ(config.solver.search.time_limit_seconds, 12.5);
+  EXPECT_EQ(config.solver.search.relative_gap, 0.01);
+  EXPECT_EQ(config.solver.search.node_limit, 40);
+  EXPECT_FALSE(config.solver.presolve_rows);
+  EXPECT_FALSE(config.solver.connectivity.usage_cuts);
+  EXPECT_EQ(config.solver.search.strong_branching_candidates, 0);
+  EXPECT_EQ(config.solver.search.verbosity, 1);
+  // --set reaches the section like any other.
+  const ExperimentConfig overridden = LoadWith(dir, "", {"solver.lp=ipopt"});
+  EXPECT_EQ(overridden.solver.lp, LpBackendKind::kIpopt);
+}
+
+TEST(ExperimentConfig, BadSolverValuesNameTheKeyAndTheAcceptedValues) {
+  EXPECT_TRUE(Contains(LoadError(std::string(kMinimal) + "solver: {lp: cplex}\n"),
+                       "solver.lp"));
+  EXPECT_TRUE(Contains(LoadError(std::string(kMinimal) + "solver: {lp: cplex}\n"),
+                       "clp"));
+  EXPECT_EQ(LoadError(std::string(kMinimal) + "solver: {relative_gap: 1}\n"),
+            "CONFIG: solver.relative_gap: 1 is out of range (accepted: "
+            "0 <= relative_gap < 1)");
+  EXPECT_TRUE(StartsWith(
+      LoadError(std::string(kMinimal) + "solver: {usage_cuts: false, "
+                                        "group_cutset_cuts: false}\n"),
+      "CONFIG: solver:"));
+  EXPECT_TRUE(StartsWith(LoadError(std::string(kMinimal) + "solver: {lpp: clp}\n"),
+                         "CONFIG: solver.lpp: unknown key; did you mean 'lp'?"));
 }
 
 }  // namespace
