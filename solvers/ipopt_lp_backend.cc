@@ -572,6 +572,27 @@ LpResult IpoptLpBackend::DoSolve() {
     for (int32_t i = 0; i < m; ++i) r.row_duals[i] = -pass.tnlp->lambda()[i];
     r.reduced_costs = lp.ReducedCosts(r.row_duals);
   }
+  if (r.status == LpStatus::kOptimal && finalized) {
+    // Ipopt can report success at a point that is not an LP optimum (e.g.
+    // it treats an LP with as many equality rows as columns as a square
+    // system and ignores the objective): check the signs of the reduced
+    // costs against the bounds they would need.
+    for (int32_t j = 0; j < n; ++j) {
+      const double d = r.reduced_costs[j];
+      const double tol = std::max(1e-5, 100.0 * opt.dual_tolerance) *
+                         std::max(1.0, std::abs(lp.cost(j)));
+      const bool bad = (d < -tol && !std::isfinite(lp.col_hi(j))) ||
+                       (d > tol && !std::isfinite(lp.col_lo(j)));
+      if (bad) {
+        r.status = LpStatus::kNumericalError;
+        msg << "; rejected: column " << j << " has reduced cost " << d
+            << " against an infinite bound (the dual is infeasible, the point "
+               "is not an optimum)";
+        r.message = msg.str();
+        break;
+      }
+    }
+  }
   switch (r.status) {
     case LpStatus::kInfeasible:
       r.objective = kLpInfinity;

@@ -76,8 +76,12 @@ PostmanMip FlowPart(const CoverageGraph& reduced,
   }
   std::vector<int32_t> balance_row(static_cast<size_t>(reduced.num_nodes()),
                                    -1);
+  // The balance rows of one strongly connected component sum to zero: the
+  // depot's is implied by the others and left out (a full-rank A; Ipopt
+  // also mistakes an LP with as many equality rows as columns for a square
+  // system and ignores the objective).
   for (int32_t i = 0; i < reduced.num_nodes(); ++i) {
-    if (degree[static_cast<size_t>(i)] > 0) {
+    if (degree[static_cast<size_t>(i)] > 0 && i != reduced.depot) {
       balance_row[static_cast<size_t>(i)] =
           lp.AddRow(0.0, 0.0, std::span<const LpTerm>());
     }
@@ -87,8 +91,12 @@ PostmanMip FlowPart(const CoverageGraph& reduced,
     const GraphArc& arc = reduced.arcs[static_cast<size_t>(a)];
     std::vector<LpTerm> entries;
     if (arc.tail != arc.head) {
-      entries.push_back({balance_row[static_cast<size_t>(arc.tail)], 1.0});
-      entries.push_back({balance_row[static_cast<size_t>(arc.head)], -1.0});
+      if (arc.tail != reduced.depot) {
+        entries.push_back({balance_row[static_cast<size_t>(arc.tail)], 1.0});
+      }
+      if (arc.head != reduced.depot) {
+        entries.push_back({balance_row[static_cast<size_t>(arc.head)], -1.0});
+      }
       std::sort(entries.begin(), entries.end(),
                 [](const LpTerm& p, const LpTerm& q) {
                   return p.index < q.index;

@@ -8,6 +8,8 @@
 //
 // Approximate model = IP (1) over the reduced graph:
 //   balance row per node with usable arcs:  x(out(i)) - x(in(i)) = 0
+//     except the depot's, which the others imply (the usable arcs form one
+//     strongly connected component, so the remaining rows are independent)
 //   one row per kept coverage row R:        sum_{a in R} x_a >= 1
 //   depot row:                              x(out(q0)) >= 1
 // With the presolve restricted to the depot's strongly connected component
