@@ -364,6 +364,7 @@ class BranchAndCut::Impl {
 
   BranchAndCutResult result_;
   bool incomplete_ = false;  // nodes dropped without a bound
+  bool time_up_ = false;     // an LP stopped at the search's time limit
   // Lowest bound of a node dropped after an LP failure, and of a node pruned
   // by the cutoff tolerance below the incumbent: both stay in the bound.
   double dropped_min_ = kInf;
@@ -836,8 +837,11 @@ void BranchAndCut::Impl::UpdatePseudocost(const Node& node, double bound) {
 double BranchAndCut::Impl::GlobalBound() const {
   double bound = std::min({current_bound_, dropped_min_, cutoff_pruned_min_});
   if (!open_.empty()) bound = std::min(bound, open_.top()->bound);
+  bound = std::max(bound, options_.known_lower_bound);
+  // A known lower bound above a solution would be a caller's error; never
+  // report a bound above the incumbent.
   if (result_.has_solution) bound = std::min(bound, result_.objective);
-  return std::max(bound, options_.known_lower_bound);
+  return bound;
 }
 
 void BranchAndCut::Impl::Log(bool force, const char* event) {
@@ -865,7 +869,7 @@ void BranchAndCut::Impl::Log(bool force, const char* event) {
 }
 
 bool BranchAndCut::Impl::LimitReached() {
-  if (SecondsSince(start_) >= options_.time_limit_seconds) {
+  if (time_up_ || SecondsSince(start_) >= options_.time_limit_seconds) {
     result_.status = BranchAndCutStatus::kTimeLimit;
     return true;
   }
@@ -917,6 +921,13 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
     result_.lp_iterations += lp.iterations;
     result_.lp_seconds += lp.seconds;
     if (lp.status == LpStatus::kInfeasible) return NodeOutcome::kPruned;
+    if (lp.status == LpStatus::kTimeLimit) {
+      // The LP's limit is the search's: the search is out of time. Leave the
+      // node open with what is known.
+      time_up_ = true;
+      node->bound = std::max(node->bound, bound);
+      return NodeOutcome::kFailed;
+    }
     if (!lp.optimal()) {
       ++result_.lp_failures;
       incomplete_ = true;
