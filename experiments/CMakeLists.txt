@@ -7,6 +7,7 @@ add_library(coverwalk_experiments
   mesh_info_command.cc
   result_files.cc
   solve_command.cc
+  verify_command.cc
   walk_verifier.cc
 )
 add_library(coverwalk::experiments ALIAS coverwalk_experiments)

@@ -9,6 +9,10 @@
 //   1  unexpected failure (a bug or an environment problem)
 //   2  bad input: a command-line error or an InputError (message on stderr,
 //      starting with "error: "; nothing that looks like a result on stdout)
+//   3  the verb ran to the end but its verdict is negative: `verify` found a
+//      walk that fails a check (the report on stdout names the problems).
+//      Distinct from 1 and 2 so that scripts can tell "bad walk" from "bad
+//      input" and from a crash.
 #pragma once
 
 #include <functional>
@@ -19,6 +23,7 @@ enum ExitCode : int {
   kExitOk = 0,
   kExitFailure = 1,
   kExitBadInput = 2,
+  kExitVerificationFailed = 3,
 };
 
 // Runs the chosen verb and returns its exit code. Throws InputError for bad

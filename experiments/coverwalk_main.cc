@@ -11,6 +11,7 @@
 #include "experiments/command.h"
 #include "experiments/mesh_info_command.h"
 #include "experiments/solve_command.h"
+#include "experiments/verify_command.h"
 
 #ifndef COVERWALK_VERSION
 #define COVERWALK_VERSION "unknown"
@@ -35,6 +36,7 @@ int main(int argc, char** argv) {
   RegisterMeshInfoCommand(app, &action);
   RegisterBuildGraphCommand(app, &action);
   RegisterSolveCommand(app, &action);
+  RegisterVerifyCommand(app, &action);
 
   try {
     app.parse(argc, argv);

@@ -106,6 +106,14 @@ void WritePostmanSolutionJson(const PostmanSolution& s, JsonWriter* json) {
   j.EndObject();
 }
 
+namespace {
+std::string FormatNumber(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+}  // namespace
+
 int RunSolve(const SolveArgs& args, std::ostream& out) {
   if (args.mode != "exact" && args.mode != "approx" && args.mode != "both") {
     throw InputError("--mode: '" + args.mode +
@@ -118,11 +126,11 @@ int RunSolve(const SolveArgs& args, std::ostream& out) {
     throw InputError(std::string("--lp: ") + e.what());
   }
   if (!(args.time_limit > 0.0)) {
-    throw InputError("--time-limit: " + std::to_string(args.time_limit) +
+    throw InputError("--time-limit: " + FormatNumber(args.time_limit) +
                      " is out of range (accepted: seconds > 0)");
   }
   if (!(args.gap >= 0.0 && args.gap < 1.0)) {
-    throw InputError("--gap: " + std::to_string(args.gap) +
+    throw InputError("--gap: " + FormatNumber(args.gap) +
                      " is out of range (accepted: 0 <= gap < 1, e.g. 0.01 "
                      "for 1%)");
   }

@@ -1,0 +1,474 @@
+// End-to-end tests of `coverwalk solve` and `coverwalk verify`: run the
+// executable, check exit codes, summary.json, the walk CSVs and the verifier's
+// verdict on them.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/test_support.h"
+
+namespace {
+
+using coverwalk::test::Contains;
+using coverwalk::test::TempDir;
+
+namespace fs = std::filesystem;
+
+constexpr int kExitOk = 0;
+constexpr int kExitBadInput = 2;
+constexpr int kExitVerificationFailed = 3;
+
+constexpr char kWalkHeader[] = "step,arc,x,y,z,yaw_deg,pitch_deg,length_m";
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string ShellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+// Runs `coverwalk <args>` (args already shell-quoted as needed).
+RunResult Coverwalk(const std::string& args) {
+  TempDir dir;
+  const fs::path out = dir.path() / "stdout";
+  const fs::path err = dir.path() / "stderr";
+  const std::string command = ShellQuote(COVERWALK_BINARY) + " " + args +
+                              " > " + ShellQuote(out.string()) + " 2> " +
+                              ShellQuote(err.string());
+  const int status = std::system(command.c_str());
+  RunResult run;
+  if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
+  run.out = ReadAll(out);
+  run.err = ReadAll(err);
+  return run;
+}
+
+std::string Describe(const RunResult& run) {
+  return "exit " + std::to_string(run.exit_code) + "\n--- stdout\n" + run.out +
+         "--- stderr\n" + run.err;
+}
+
+std::vector<std::string> Lines(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) lines.push_back(line);
+  return lines;
+}
+
+// The raw JSON text of the value of `key` inside the object that is the
+// value of top-level `block` ("approx", "exact"): a quoted string without its
+// quotes, or a number/literal. The first `key` after the block's own key is
+// taken, which is the block's field for the keys used here (they precede the
+// nested presolve/search objects). Ad hoc: enough for summary.json.
+std::optional<std::string> JsonField(const std::string& json,
+                                     const std::string& block,
+                                     const std::string& key) {
+  const size_t block_at = json.find("\"" + block + "\":");
+  if (block_at == std::string::npos) return std::nullopt;
+  size_t at = json.find("\"" + key + "\":", block_at + block.size() + 3);
+  if (at == std::string::npos) return std::nullopt;
+  at = json.find_first_not_of(" ", at + key.size() + 3);
+  if (at == std::string::npos) return std::nullopt;
+  if (json[at] == '"') {
+    const size_t end = json.find('"', at + 1);  // no escapes in our values
+    if (end == std::string::npos) return std::nullopt;
+    return json.substr(at + 1, end - at - 1);
+  }
+  const size_t end = json.find_first_of(",}", at);
+  if (end == std::string::npos) return std::nullopt;
+  return json.substr(at, end - at);
+}
+
+std::optional<double> JsonNumber(const std::string& json,
+                                 const std::string& block,
+                                 const std::string& key) {
+  const std::optional<std::string> raw = JsonField(json, block, key);
+  if (!raw) return std::nullopt;
+  try {
+    size_t used = 0;
+    const double value = std::stod(*raw, &used);
+    if (used != raw->size()) return std::nullopt;
+    return value;
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
+// Config the graph is built from: cubes is the quickest bundled config to
+// grow to full coverage.
+std::string ConfigPath() {
+  return std::string(COVERWALK_SOURCE_DIR) + "/configs/cubes.yaml";
+}
+
+// One graph build and one `solve --mode both` shared by the suite (the
+// build is the slow part).
+class SolveAndVerifyCli : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir("coverwalk_solve_cli");
+    graph_ = dir_->File("cubes.cwg");
+    out_ = dir_->File("solve");
+    build_ =
+        new RunResult(Coverwalk("build-graph " + ShellQuote(ConfigPath()) +
+                                " --out " + ShellQuote(graph_) + " --quiet"));
+    if (build_->exit_code == kExitOk) {
+      solve_ =
+          new RunResult(Coverwalk("solve " + ShellQuote(graph_) + " --out " +
+                                  ShellQuote(out_) + " --mode both --quiet"));
+    }
+  }
+  static void TearDownTestSuite() {
+    delete solve_;
+    delete build_;
+    delete dir_;
+    solve_ = build_ = nullptr;
+    dir_ = nullptr;
+  }
+  void SetUp() override {
+    ASSERT_EQ(build_->exit_code, kExitOk) << Describe(*build_);
+    ASSERT_NE(solve_, nullptr);
+    ASSERT_EQ(solve_->exit_code, kExitOk) << Describe(*solve_);
+  }
+
+  static std::string Walk(const std::string& mode) {
+    return out_ + "/walk_" + mode + ".csv";
+  }
+  static RunResult Verify(const std::string& walk) {
+    return Coverwalk("verify " + ShellQuote(ConfigPath()) + " --graph " +
+                     ShellQuote(graph_) + " --walk " + ShellQuote(walk));
+  }
+
+  static TempDir* dir_;
+  static std::string graph_;
+  static std::string out_;
+  static RunResult* build_;
+  static RunResult* solve_;
+};
+
+TempDir* SolveAndVerifyCli::dir_ = nullptr;
+std::string SolveAndVerifyCli::graph_;
+std::string SolveAndVerifyCli::out_;
+RunResult* SolveAndVerifyCli::build_ = nullptr;
+RunResult* SolveAndVerifyCli::solve_ = nullptr;
+
+TEST_F(SolveAndVerifyCli, BothModesAreOptimalAndExactCostsNoMoreThanApprox) {
+  const std::string json = ReadAll(out_ + "/summary.json");
+  ASSERT_FALSE(json.empty()) << "no summary.json\n" << Describe(*solve_);
+  EXPECT_EQ(JsonField(json, "approx", "status"), "optimal") << json;
+  EXPECT_EQ(JsonField(json, "exact", "status"), "optimal") << json;
+  const std::optional<double> approx = JsonNumber(json, "approx", "cost");
+  const std::optional<double> exact = JsonNumber(json, "exact", "cost");
+  ASSERT_TRUE(approx.has_value()) << json;
+  ASSERT_TRUE(exact.has_value()) << json;
+  EXPECT_GT(*exact, 0.0) << json;
+  EXPECT_LE(*exact, *approx * (1.0 + 1e-9)) << json;
+  EXPECT_TRUE(Contains(solve_->out, "summary.json")) << Describe(*solve_);
+}
+
+TEST_F(SolveAndVerifyCli, WalkFilesHaveTheHeaderAndOneRowPerStepPlusTheDepot) {
+  const std::string json = ReadAll(out_ + "/summary.json");
+  for (const char* mode : {"approx", "exact"}) {
+    SCOPED_TRACE(mode);
+    const std::vector<std::string> lines = Lines(ReadAll(Walk(mode)));
+    ASSERT_FALSE(lines.empty()) << Walk(mode);
+    EXPECT_EQ(lines[0], kWalkHeader);
+    const std::optional<double> steps = JsonNumber(json, mode, "steps_in_path");
+    ASSERT_TRUE(steps.has_value()) << json;
+    ASSERT_GT(*steps, 0.0) << json;
+    EXPECT_EQ(static_cast<double>(lines.size() - 1), *steps + 1.0);
+    ASSERT_GE(lines.size(), 2u);
+    EXPECT_TRUE(lines[1].starts_with("0,-1,")) << lines[1];
+  }
+}
+
+TEST_F(SolveAndVerifyCli, VerifyAcceptsBothSolvedWalks) {
+  for (const char* mode : {"exact", "approx"}) {
+    SCOPED_TRACE(mode);
+    const RunResult run = Verify(Walk(mode));
+    EXPECT_EQ(run.exit_code, kExitOk) << Describe(run);
+    EXPECT_TRUE(Contains(run.out, "status:                  verified"))
+        << Describe(run);
+    EXPECT_TRUE(Contains(run.out, "walk verified")) << Describe(run);
+    EXPECT_TRUE(Contains(run.out, "problems (0)")) << Describe(run);
+  }
+}
+
+TEST_F(SolveAndVerifyCli, VerifyQuietPrintsTheOneLineReport) {
+  const RunResult run = Coverwalk(
+      "verify " + ShellQuote(ConfigPath()) + " --graph " + ShellQuote(graph_) +
+      " --walk " + ShellQuote(Walk("exact")) + " --quiet");
+  EXPECT_EQ(run.exit_code, kExitOk) << Describe(run);
+  EXPECT_TRUE(run.out.starts_with("verify: verified,")) << Describe(run);
+  EXPECT_EQ(Lines(run.out).size(), 1u) << Describe(run);
+}
+
+// `csv` without its line at index `line` (0 = the header).
+std::string WithoutLine(const std::string& csv, size_t line) {
+  std::vector<std::string> lines = Lines(csv);
+  if (line < lines.size()) lines.erase(lines.begin() + static_cast<long>(line));
+  std::string text;
+  for (const std::string& l : lines) text += l + "\n";
+  return text;
+}
+
+TEST_F(SolveAndVerifyCli, WalkWithoutItsFirstArcFailsWithCode3AtTheDepot) {
+  const std::string csv = ReadAll(Walk("exact"));
+  ASSERT_GE(Lines(csv).size(), 4u);  // header, depot row, >= 2 arcs
+  const std::string walk =
+      dir_->Write("no_first_arc/walk.csv", WithoutLine(csv, 2));
+  const RunResult run = Verify(walk);
+  EXPECT_EQ(run.exit_code, kExitVerificationFailed) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "status:                  failed"))
+      << Describe(run);
+  EXPECT_TRUE(Contains(run.out,
+                       "message:                 walk does not "
+                       "start at the depot (node "))
+      << Describe(run);
+  // The reported cumulative cost still includes the removed arc.
+  EXPECT_TRUE(Contains(run.out, "differs from its re-measured length"))
+      << Describe(run);
+}
+
+TEST_F(SolveAndVerifyCli, WalkWithAMiddleRowRemovedFailsWithCode3AtTheBreak) {
+  const std::string csv = ReadAll(Walk("exact"));
+  ASSERT_GE(Lines(csv).size(), 5u);  // header, depot row, >= 3 arcs
+  // Line 3 is walk position 1; without it positions 0 and 1 (the old 2) no
+  // longer meet.
+  const std::string walk =
+      dir_->Write("no_middle_arc/walk.csv", WithoutLine(csv, 3));
+  const RunResult run = Verify(walk);
+  EXPECT_EQ(run.exit_code, kExitVerificationFailed) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "breaks:                  1")) << Describe(run);
+  EXPECT_TRUE(Contains(run.out,
+                       "message:                 walk positions 0 "
+                       "-> 1: arc "))
+      << Describe(run);
+}
+
+TEST_F(SolveAndVerifyCli, VerifyOnAMalformedWalkCsvNamesTheFileAndLine) {
+  std::vector<std::string> lines = Lines(ReadAll(Walk("exact")));
+  ASSERT_GE(lines.size(), 3u);
+  lines[2] = "1,not-an-arc,0,0,0,0,0,0";
+  std::string text;
+  for (const std::string& line : lines) text += line + "\n";
+  const std::string walk = dir_->Write("malformed/walk.csv", text);
+
+  const RunResult run = Verify(walk);
+  EXPECT_EQ(run.exit_code, kExitBadInput) << Describe(run);
+  EXPECT_TRUE(run.err.starts_with("error: " + walk + ", line 3: "))
+      << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "not-an-arc")) << Describe(run);
+  EXPECT_TRUE(run.out.empty()) << Describe(run);
+}
+
+TEST_F(SolveAndVerifyCli, VerifyBadInputExitsWith2AndNamesIt) {
+  const std::string missing = dir_->File("missing.csv");
+  const RunResult no_walk = Verify(missing);
+  EXPECT_EQ(no_walk.exit_code, kExitBadInput) << Describe(no_walk);
+  EXPECT_TRUE(no_walk.err.starts_with("error: " + missing))
+      << Describe(no_walk);
+
+  const RunResult no_graph_option =
+      Coverwalk("verify " + ShellQuote(ConfigPath()) + " --walk " +
+                ShellQuote(Walk("exact")));
+  EXPECT_EQ(no_graph_option.exit_code, kExitBadInput)
+      << Describe(no_graph_option);
+  EXPECT_TRUE(no_graph_option.err.starts_with("error: "))
+      << Describe(no_graph_option);
+  EXPECT_TRUE(Contains(no_graph_option.err, "--graph"))
+      << Describe(no_graph_option);
+
+  // A graph that does not belong to the config: the sphere has other
+  // structure nodes than the cubes.
+  const RunResult other_config = Coverwalk(
+      "verify " +
+      ShellQuote(std::string(COVERWALK_SOURCE_DIR) + "/configs/sphere.yaml") +
+      " --graph " + ShellQuote(graph_) + " --walk " +
+      ShellQuote(Walk("exact")));
+  EXPECT_EQ(other_config.exit_code, kExitBadInput) << Describe(other_config);
+  EXPECT_TRUE(other_config.err.starts_with("error: "))
+      << Describe(other_config);
+}
+
+TEST(SolveCli, HelpListsTheSolveAndVerifyVerbs) {
+  const RunResult run = Coverwalk("--help");
+  EXPECT_EQ(run.exit_code, kExitOk) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "solve")) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "verify")) << Describe(run);
+  const RunResult verify = Coverwalk("verify --help");
+  EXPECT_EQ(verify.exit_code, kExitOk) << Describe(verify);
+  for (const char* option : {"--graph", "--walk", "--set", "--quiet"}) {
+    EXPECT_TRUE(Contains(verify.out, option)) << option << "\n"
+                                              << Describe(verify);
+  }
+}
+
+// Instance files for the solver alone (solvers/coverage_instance.h).
+//
+// Depot 0, targets 0 and 1. Target 0 is seen only by 0->1; target 1 by
+// 1->2 and by the cheap loop 3->4->3, which is 10 m away from the depot.
+// Covering walks through the depot: 0->1->2->0 (1 + 1 + 2 = 4 m) and
+// 0->1->0->3->4->3->0 (2 + 10 + 0.2 + 10 = 22.2 m), so the exact optimum is
+// 4 m in 3 steps. IP (1) ignores connectivity and takes the circulation
+// {0->1, 1->0} + {3->4, 4->3} (2.2 m); Algorithm 5 joins the two subtours
+// through 0->3 and 3->0: 22.2 m in 6 steps.
+constexpr char kDecoyInstance[] =
+    "coverwalk-instance 1\n"
+    "nodes 5\n"
+    "depot 0\n"
+    "targets 2\n"
+    "arcs 8\n"
+    "0 1 1 1 0\n"     // arc 0
+    "1 0 1 0\n"       // arc 1
+    "1 2 1 1 1\n"     // arc 2
+    "2 0 2 0\n"       // arc 3
+    "0 3 10 0\n"      // arc 4
+    "3 0 10 0\n"      // arc 5
+    "3 4 0.1 1 1\n"   // arc 6
+    "4 3 0.1 1 1\n";  // arc 7
+
+TEST(SolveCli, ExactModeWithIpoptOnAnInstanceFindsTheHandCheckedOptimum) {
+  TempDir dir;
+  const std::string instance = dir.Write("decoy.txt", kDecoyInstance);
+  const std::string out = dir.File("out");
+  const RunResult run =
+      Coverwalk("solve " + ShellQuote(instance) + " --out " + ShellQuote(out) +
+                " --mode exact --lp ipopt --quiet");
+  ASSERT_EQ(run.exit_code, kExitOk) << Describe(run);
+  const std::string json = ReadAll(out + "/summary.json");
+  EXPECT_EQ(JsonField(json, "exact", "status"), "optimal") << json;
+  EXPECT_EQ(JsonField(json, "exact", "lp"), "ipopt") << json;
+  const std::optional<double> cost = JsonNumber(json, "exact", "cost");
+  ASSERT_TRUE(cost.has_value()) << json;
+  EXPECT_NEAR(*cost, 4.0, 1e-9) << json;
+  EXPECT_EQ(JsonNumber(json, "exact", "steps_in_path"), 3.0) << json;
+  EXPECT_FALSE(Contains(json, "\"approx\":")) << json;
+
+  const std::vector<std::string> lines =
+      Lines(ReadAll(out + "/walk_exact.csv"));
+  ASSERT_EQ(lines.size(), 5u);
+  EXPECT_EQ(lines[0], kWalkHeader);
+  EXPECT_TRUE(lines[1].starts_with("0,-1,")) << lines[1];
+  EXPECT_TRUE(lines[2].starts_with("1,0,")) << lines[2];
+  EXPECT_TRUE(lines[3].starts_with("2,2,")) << lines[3];
+  EXPECT_TRUE(lines[4].starts_with("3,3,")) << lines[4];
+  EXPECT_TRUE(lines[4].ends_with(",4")) << lines[4];
+  EXPECT_FALSE(fs::exists(out + "/walk_approx.csv"));
+}
+
+TEST(SolveCli, ApproxModeJoinsTheDecoySubtourAndExactBeatsIt) {
+  TempDir dir;
+  const std::string instance = dir.Write("decoy.txt", kDecoyInstance);
+  const std::string out = dir.File("out");
+  const RunResult run = Coverwalk("solve " + ShellQuote(instance) + " --out " +
+                                  ShellQuote(out) + " --mode both --quiet");
+  ASSERT_EQ(run.exit_code, kExitOk) << Describe(run);
+  const std::string json = ReadAll(out + "/summary.json");
+  EXPECT_EQ(JsonField(json, "approx", "status"), "optimal") << json;
+  const std::optional<double> approx = JsonNumber(json, "approx", "cost");
+  const std::optional<double> ip1 = JsonNumber(json, "approx", "ip1_objective");
+  const std::optional<double> exact = JsonNumber(json, "exact", "cost");
+  ASSERT_TRUE(approx && ip1 && exact) << json;
+  EXPECT_NEAR(*ip1, 2.2, 1e-9) << json;
+  EXPECT_NEAR(*approx, 22.2, 1e-9) << json;
+  EXPECT_EQ(JsonNumber(json, "approx", "subtours"), 2.0) << json;
+  EXPECT_EQ(JsonNumber(json, "approx", "steps_in_path"), 6.0) << json;
+  EXPECT_NEAR(*exact, 4.0, 1e-9) << json;
+  EXPECT_EQ(Lines(ReadAll(out + "/walk_approx.csv")).size(), 8u);
+}
+
+// Target 1 is seen only by 2->1, and no arc enters node 2: no closed walk
+// through the depot can use that arc.
+constexpr char kUnreachableTargetInstance[] =
+    "coverwalk-instance 1\n"
+    "nodes 3\n"
+    "depot 0\n"
+    "targets 2\n"
+    "arcs 3\n"
+    "0 1 1 1 0\n"
+    "1 0 1 0\n"
+    "2 1 1 1 1\n";
+
+TEST(SolveCli, UnreachableTargetIsAnInfeasibleStatusNamingItWithNoWalkFile) {
+  TempDir dir;
+  const std::string instance =
+      dir.Write("unreachable.txt", kUnreachableTargetInstance);
+  const std::string out = dir.File("out");
+  const RunResult run = Coverwalk("solve " + ShellQuote(instance) + " --out " +
+                                  ShellQuote(out) + " --mode both --quiet");
+  ASSERT_EQ(run.exit_code, kExitOk) << Describe(run);
+  const std::string json = ReadAll(out + "/summary.json");
+  for (const char* mode : {"approx", "exact"}) {
+    SCOPED_TRACE(mode);
+    EXPECT_EQ(JsonField(json, mode, "status"), "infeasible") << json;
+    const std::optional<std::string> message = JsonField(json, mode, "message");
+    ASSERT_TRUE(message.has_value()) << json;
+    EXPECT_TRUE(message->ends_with("can use: 1")) << *message;
+    EXPECT_EQ(JsonField(json, mode, "cost"), "null") << json;
+    EXPECT_FALSE(fs::exists(out + "/walk_" + mode + ".csv"));
+  }
+}
+
+TEST(SolveCli, BadInputExitsWith2NamesTheCulpritAndWritesNothing) {
+  TempDir dir;
+  const std::string instance = dir.Write("decoy.txt", kDecoyInstance);
+  const std::string neither =
+      dir.Write("neither.txt", "this is neither a graph nor an instance\n");
+  const std::string missing = dir.File("missing.cwg");
+  struct Case {
+    std::string input;
+    std::string options;
+    std::string named;  // must appear in stderr
+  };
+  const std::vector<Case> cases = {
+      {missing, "", missing},
+      {neither, "", neither},
+      {instance, "--mode wrong", "--mode"},
+      {instance, "--lp wrong", "--lp"},
+      {instance, "--time-limit 0", "--time-limit"},
+      {instance, "--gap 1.5", "--gap"},
+  };
+  int k = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.input + " " + c.options);
+    const std::string out = dir.File("out" + std::to_string(k++));
+    const RunResult run =
+        Coverwalk("solve " + ShellQuote(c.input) + " --out " + ShellQuote(out) +
+                  " " + c.options + " --quiet");
+    EXPECT_EQ(run.exit_code, kExitBadInput) << Describe(run);
+    EXPECT_TRUE(run.err.starts_with("error: ")) << Describe(run);
+    EXPECT_TRUE(Contains(run.err, c.named)) << Describe(run);
+    EXPECT_FALSE(Contains(run.out, "results written")) << Describe(run);
+    EXPECT_FALSE(fs::exists(out + "/summary.json"));
+    EXPECT_FALSE(fs::exists(out)) << "the output directory was created";
+  }
+}
+
+}  // namespace
