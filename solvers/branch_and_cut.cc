@@ -714,7 +714,9 @@ void BranchAndCut::Impl::AgeCuts(const LpResult& lp) {
 
 double BranchAndCut::Impl::ProbeBound(int32_t col, double lo, double hi) {
   const double old_lo = cur_lo_[col], old_hi = cur_hi_[col];
-  backend_->SetColumnBounds(col, std::max(lo, old_lo), std::min(hi, old_hi));
+  const double new_lo = std::max(lo, old_lo), new_hi = std::min(hi, old_hi);
+  if (new_lo > new_hi) return kInf;  // the child's bounds are empty
+  backend_->SetColumnBounds(col, new_lo, new_hi);
   const LpResult lp = backend_->Solve();
   backend_->SetColumnBounds(col, old_lo, old_hi);
   ++result_.lp_solves;
@@ -1154,7 +1156,13 @@ BranchAndCutResult BranchAndCut::Impl::Solve() {
     } else if (!result_.has_solution) {
       result_.status = BranchAndCutStatus::kInfeasible;
     } else {
-      result_.status = BranchAndCutStatus::kOptimal;
+      // Nodes pruned within a user's gap keep their bounds in L: the
+      // search closed, but the incumbent is only proven within that gap.
+      const double u = result_.objective;
+      result_.status =
+          u - GlobalBound() <= kOptimalityGap * std::max(1.0, std::abs(u))
+              ? BranchAndCutStatus::kOptimal
+              : BranchAndCutStatus::kGapReached;
     }
   }
   result_.bound = result_.status == BranchAndCutStatus::kInfeasible

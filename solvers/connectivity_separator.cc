@@ -332,9 +332,20 @@ bool ConnectivitySeparator::SeparateIntegral(std::span<const double> x,
     return true;
   }
   std::vector<uint8_t> in_set(static_cast<size_t>(graph_.num_nodes()));
+  int32_t others = 0;
   for (int32_t c = 0; c < count; ++c) {
     if (c == home) continue;
+    ++others;
     for (size_t i = 0; i < in_set.size(); ++i) in_set[i] = component[i] == c;
+    CutsForSet(x, in_set, 0.0, cuts);
+  }
+  if (others > 1) {
+    // The union of the other components: a row covered only away from q0
+    // (possibly by several components, each of which alone leaves the row
+    // covered outside it) violates its group-cutset cut for the union.
+    for (size_t i = 0; i < in_set.size(); ++i) {
+      in_set[i] = component[i] >= 0 && component[i] != home;
+    }
     CutsForSet(x, in_set, 0.0, cuts);
   }
   return false;

@@ -15,11 +15,13 @@
 // the support {a : x_a >= 1}. The point is feasible iff every coverage row
 // has an arc in use inside q0's component; then the solution is x restricted
 // to that component (dropping the other components never costs more) with
-// y_a = 1 on its used arcs. Otherwise, for every other component S: the
-// usage cut of the arc with the largest y whose tail is in S, and
-// group-cutset cuts for the rows covered only by arcs touching S (at most
-// max_group_cuts_per_set). At least one cut is violated (a row not covered
-// in q0's component has y_a > 0 on some used arc a outside it).
+// y_a = 1 on its used arcs. Otherwise, for every other component S (and,
+// when there are several, for their union): the usage cut of the arc with
+// the largest y whose tail is in S, and group-cutset cuts for the rows
+// covered only by arcs touching S (at most max_group_cuts_per_set). At
+// least one cut is violated: a row R not covered in q0's component has
+// y_a > 0 on some used arc a outside it (usage cut of a's component), and
+// every used arc of R touches the union (its group-cutset cut).
 //
 // Fractional points (SeparateFractional): first the components of the
 // support {x_a > support_tolerance} and of {x_a > 0.3} and {x_a > 0.7}
