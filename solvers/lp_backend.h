@@ -127,10 +127,11 @@ struct LpBackendOptions {
   double ipopt_bound_snap = 1e-9;
   // Ipopt: after AddRows, RemoveRows or SetColumnBounds, start from the
   // previous primal-dual point (warm_start_init_point) instead of Ipopt's
-  // default initial point. Off: on the paper-scale LP it saves a third of
-  // the iterations but each costs more, so no time is saved
+  // default initial point. On: inside the branch-and-cut (tubes IP (1),
+  // 1120 columns) it cut the time per LP from about 120 to 70 ms; on a
+  // single paper-scale LP after cuts it saved iterations but no time
   // (third_party_notes/ipopt.md).
-  bool ipopt_warm_start = false;
+  bool ipopt_warm_start = true;
   // Ipopt warm start: how far the previous point is pushed from the bounds
   // (warm_start_bound_push, _frac, slack and multiplier pushes). In
   // (0, 0.5].

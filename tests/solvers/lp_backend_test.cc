@@ -208,20 +208,21 @@ class LpBackendTest : public ::testing::TestWithParam<LpBackendKind> {
   std::unique_ptr<LpBackend> Make(const LpBackendOptions& options = {}) const {
     return MakeLpBackend(kind(), options);
   }
-  // Start-up variants worth running: Ipopt with and without its warm start;
+  // Start-up variants worth running: Ipopt with (default) and without its
+  // warm start;
   // Clp with its first solve by initialSolve and by dual simplex from the
   // slack basis (re-solves always start from the previous basis).
   std::vector<LpBackendOptions> Variants() const {
     LpBackendOptions plain, variant;
     if (kind() == LpBackendKind::kIpopt) {
-      variant.ipopt_warm_start = true;
+      variant.ipopt_warm_start = false;
     } else {
       variant.clp_initial_solve = false;
     }
     return {plain, variant};
   }
   static std::string VariantName(const LpBackendOptions& o) {
-    return o.ipopt_warm_start     ? "ipopt warm start"
+    return !o.ipopt_warm_start    ? "ipopt cold start"
            : !o.clp_initial_solve ? "clp dual from slacks"
                                   : "default options";
   }
@@ -811,6 +812,7 @@ TEST(LpBackendBenchmark, DISABLED_PaperScaleCirculationCoveringLp) {
   };
   std::vector<Config> configs(4);
   configs[0] = {"ipopt cold re-solves", LpBackendKind::kIpopt, {}};
+  configs[0].options.ipopt_warm_start = false;
   configs[1] = {"ipopt warm re-solves", LpBackendKind::kIpopt, {}};
   configs[1].options.ipopt_warm_start = true;
   configs[2] = {"clp initialSolve", LpBackendKind::kClp, {}};
