@@ -320,6 +320,7 @@ PostmanSolution SolveApproximatePostman(const CoverageGraph& graph,
   s.subtour_steps = joined.subtour_steps;
   s.subtour_cost = joined.subtour_cost;
   s.connecting_cost = joined.connecting_cost;
+  s.connecting = joined.connecting;
   FinishWalk(graph, &s);
   s.message = s.search.message;
   s.seconds = SecondsSince(start);
@@ -394,6 +395,7 @@ PostmanSolution SolveExactPostman(const CoverageGraph& graph,
     s.subtours = 1;
     s.subtour_steps = static_cast<int64_t>(s.walk.arcs.size());
     s.subtour_cost = s.walk.cost;
+    s.connecting.assign(s.walk.arcs.size(), 0);
     FinishWalk(graph, &s);
   }
   s.seconds = SecondsSince(start);

@@ -94,6 +94,9 @@ struct PostmanSolution {
   double connecting_cost = 0.0;  // m
   int32_t observable_targets = 0;  // observed by some arc of the graph
   int32_t covered_targets = 0;     // observed by the walk (cached sets)
+  // One entry per walk arc: 1 on a connecting path of Algorithm 5 (approx
+  // mode), 0 inside a subtour; all 0 in exact mode (one subtour).
+  std::vector<uint8_t> connecting;
 
   PostmanPresolveResult presolve;
   BranchAndCutResult search;

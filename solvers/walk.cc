@@ -354,6 +354,7 @@ ConnectSubtoursResult ConnectSubtours(
   auto run_subtour = [&](int32_t index, int32_t first) {
     const std::vector<int32_t>& tour = subtours[static_cast<size_t>(index)];
     AppendRotated(tour, first, arcs);
+    result.connecting.resize(arcs.size(), 0);
     visited[static_cast<size_t>(index)] = 1;
     result.subtour_order.push_back(index);
     result.subtour_steps += static_cast<int64_t>(tour.size());
@@ -361,12 +362,14 @@ ConnectSubtoursResult ConnectSubtours(
   };
   auto travel = [&](const std::vector<int32_t>& path) {
     arcs.insert(arcs.end(), path.begin(), path.end());
+    result.connecting.resize(arcs.size(), 1);
     result.connecting_cost += WalkCost(graph, path);
   };
   auto fail = [&](const std::string& message) {
     result.status = ConnectSubtoursStatus::kUnreachable;
     result.message = message;
     result.walk = Walk{};
+    result.connecting.clear();
     return result;
   };
 

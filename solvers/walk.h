@@ -76,6 +76,9 @@ struct ConnectSubtoursResult {
   Walk walk;
   // Indices into the `subtours` argument in the order they were run.
   std::vector<int32_t> subtour_order;
+  // One entry per arc of `walk`: 1 on a connecting shortest path, 0 inside
+  // a subtour (empty unless kConnected).
+  std::vector<uint8_t> connecting;
   int64_t subtour_steps = 0;  // arcs travelled inside subtours (Table I:
                               // "steps in subtours only")
   int64_t total_steps = 0;    // arcs of the whole walk (Table I: "steps in

@@ -428,6 +428,19 @@ TEST(ConnectSubtours, RandomBalancedUseGivesClosedWalkWithConsistentCost) {
     for (const int32_t u : use) use_total += u;
     EXPECT_EQ(r.subtour_steps, use_total);
     EXPECT_EQ(r.total_steps, static_cast<int64_t>(r.walk.arcs.size()));
+    // The connecting flags mark exactly the shortest-path arcs: their count
+    // and cost are the walk's minus the subtours'.
+    ASSERT_EQ(r.connecting.size(), r.walk.arcs.size());
+    int64_t connecting_steps = 0;
+    double connecting_cost = 0.0;
+    for (size_t k = 0; k < r.walk.arcs.size(); ++k) {
+      if (!r.connecting[k]) continue;
+      ++connecting_steps;
+      connecting_cost += g.arcs[static_cast<size_t>(r.walk.arcs[k])].cost;
+    }
+    EXPECT_EQ(connecting_steps, r.total_steps - r.subtour_steps);
+    EXPECT_NEAR(connecting_cost, r.connecting_cost,
+                1e-9 * (1.0 + r.connecting_cost));
     EXPECT_EQ(r.subtour_order.size(), subtours.size());
   }
   // The seeds exercise the joining, not only single subtours.
