@@ -12,6 +12,7 @@ packages=(
   # helpers (see third_party_notes/)
   coinor-libclp-dev coinor-libcbc-dev libyaml-cpp-dev libcli11-dev
   libnanoflann-dev libboost-graph-dev libbenchmark-dev
+  python3-matplotlib  # figures: experiments/scripts/plot_results.py
 )
 
 if [ "$(id -u)" -ne 0 ]; then

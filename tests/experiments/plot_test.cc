@@ -1,0 +1,282 @@
+// End-to-end tests of `coverwalk plot`: fixture folders written by hand in
+// the plan contract's formats, the binary run on them, the PNGs checked for
+// a valid signature and header. Skipped (with the binary's own message) when
+// python3 or matplotlib is missing; CI installs python3-matplotlib.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/test_support.h"
+
+namespace {
+
+using coverwalk::test::Contains;
+using coverwalk::test::TempDir;
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string ShellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+// Runs `coverwalk <args>` (args already shell-quoted as needed).
+RunResult Coverwalk(const std::string& args) {
+  TempDir dir;
+  const fs::path out = dir.path() / "stdout";
+  const fs::path err = dir.path() / "stderr";
+  const std::string command = ShellQuote(COVERWALK_BINARY) + " " + args +
+                              " > " + ShellQuote(out.string()) + " 2> " +
+                              ShellQuote(err.string());
+  const int status = std::system(command.c_str());
+  RunResult run;
+  if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
+  run.out = ReadAll(out);
+  run.err = ReadAll(err);
+  return run;
+}
+
+std::string Describe(const RunResult& run) {
+  return "exit " + std::to_string(run.exit_code) + "\n--- stdout\n" + run.out +
+         "--- stderr\n" + run.err;
+}
+
+// The binary says so (exit 1) when it finds no Python with matplotlib.
+#define SKIP_WITHOUT_MATPLOTLIB(run)                                     \
+  if ((run).exit_code == 1 && Contains((run).err, "is not installed")) { \
+    GTEST_SKIP() << (run).err;                                           \
+  }
+
+uint32_t BigEndian32(const std::string& bytes, size_t at) {
+  return (uint32_t{static_cast<unsigned char>(bytes[at])} << 24) |
+         (uint32_t{static_cast<unsigned char>(bytes[at + 1])} << 16) |
+         (uint32_t{static_cast<unsigned char>(bytes[at + 2])} << 8) |
+         uint32_t{static_cast<unsigned char>(bytes[at + 3])};
+}
+
+// Empty when `path` is a PNG: the 8-byte signature, then an IHDR chunk (length
+// 13) with non-zero width and height; else what is wrong.
+std::string PngProblem(const fs::path& path) {
+  if (!fs::is_regular_file(path)) return path.string() + ": missing";
+  const std::string bytes = ReadAll(path);
+  if (bytes.size() < 33) return path.string() + ": too short for a PNG";
+  const std::string signature("\x89PNG\r\n\x1a\n", 8);
+  if (bytes.compare(0, 8, signature) != 0) {
+    return path.string() + ": no PNG signature";
+  }
+  if (BigEndian32(bytes, 8) != 13 || bytes.compare(12, 4, "IHDR") != 0) {
+    return path.string() + ": first chunk is not a 13-byte IHDR";
+  }
+  if (BigEndian32(bytes, 16) == 0 || BigEndian32(bytes, 20) == 0) {
+    return path.string() + ": zero width or height";
+  }
+  return "";
+}
+
+// A tiny plan folder in the contract's formats: four structure nodes (one
+// unobservable), three roadmap nodes, a 4-step approximate walk with one
+// connecting arc and a 3-step exact walk.
+void WritePlanFolder(const TempDir& dir) {
+  dir.Write("summary.json",
+            R"({"format": "coverwalk-plan-summary", "version": 1, )"
+            R"("name": "tiny", "config": "tiny.yaml", "seed": 1, )"
+            R"("overrides": [], "roadmap": {"seconds_to_95": 0.2, )"
+            R"("seconds_to_100": null}, "approx": {"subtours": 2}, )"
+            R"("exact": {"subtours": 1}})");
+  dir.Write("structure_nodes.csv",
+            "node,x,y,z,nx,ny,nz,observed\n"
+            "0,1,0,0,1,0,0,1\n"
+            "1,0,1,0,0,1,0,1\n"
+            "2,0,0,1,0,0,1,1\n"
+            "3,-1,0,0,-1,0,0,0\n");
+  dir.Write("roadmap_nodes.csv",
+            "node,x,y,z,pitch_deg\n"
+            "0,3,0,0,-10\n"
+            "1,0,3,0,-20\n"
+            "2,0,0,3,-90\n");
+  dir.Write("roadmap_edges.csv",
+            "arc,tail,head,cost\n"
+            "0,0,1,4.24\n1,1,0,4.24\n2,1,2,4.24\n3,2,1,4.24\n"
+            "4,2,0,4.24\n5,0,2,4.24\n");
+  const std::string exact =
+      "step,arc,x,y,z,yaw_deg,pitch_deg,length_m\n"
+      "0,-1,3,0,0,135,-10,0\n"
+      "1,0,0,3,0,135,-20,4.24\n"
+      "2,2,0,0,3,-90,-90,8.48\n"
+      "3,4,3,0,0,0,-10,12.72\n";
+  dir.Write("walk_exact.csv", exact);
+  dir.Write("walk.csv", exact);
+  dir.Write("walk_approx.csv",
+            "step,arc,x,y,z,yaw_deg,pitch_deg,length_m\n"
+            "0,-1,3,0,0,135,-10,0\n"
+            "1,0,0,3,0,135,-20,4.24\n"
+            "2,1,3,0,0,-45,-10,8.48\n"
+            "3,5,0,0,3,180,-90,12.72\n"
+            "4,4,3,0,0,0,-10,16.96\n");
+  dir.Write("walk_arcs.csv",
+            "mode,step,arc,tail,head,kind\n"
+            "approx,1,0,0,1,subtour\n"
+            "approx,2,1,1,0,subtour\n"
+            "approx,3,5,0,2,connecting\n"
+            "approx,4,4,2,0,subtour\n"
+            "exact,1,0,0,1,subtour\n"
+            "exact,2,2,1,2,subtour\n"
+            "exact,3,4,2,0,subtour\n");
+  dir.Write("coverage.csv",
+            "seconds,samples,graph_nodes,covered,fraction\n"
+            "0,0,1,0,0\n"
+            "0.1,2,2,2,0.5\n"
+            "0.2,4,3,3,0.75\n");
+}
+
+const std::vector<std::string> kPlanFigures = {"structure.png", "roadmap.png",
+                                               "walk.png", "coverage.png"};
+
+std::vector<std::string> SweepFigures(const fs::path& figures) {
+  std::vector<std::string> names;
+  if (!fs::is_directory(figures)) return names;
+  for (const auto& entry : fs::directory_iterator(figures)) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("sweep_", 0) == 0) names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+TEST(PlotCli, DrawsEveryFigureOfAPlanFolderAsAValidPng) {
+  TempDir dir;
+  WritePlanFolder(dir);
+  const RunResult run = Coverwalk("plot " + ShellQuote(dir.path().string()));
+  SKIP_WITHOUT_MATPLOTLIB(run);
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  for (const std::string& figure : kPlanFigures) {
+    EXPECT_EQ(PngProblem(dir.path() / "figures" / figure), "") << figure;
+  }
+  EXPECT_TRUE(SweepFigures(dir.path() / "figures").empty());
+  EXPECT_FALSE(Contains(run.err, "skipped")) << Describe(run);
+}
+
+TEST(PlotCli, RedrawingIntoTheOutFolderGivesIdenticalBytes) {
+  TempDir dir;
+  WritePlanFolder(dir);
+  const fs::path first = dir.path() / "first";
+  const fs::path second = dir.path() / "second";
+  const RunResult run = Coverwalk("plot " + ShellQuote(dir.path().string()) +
+                                  " --out " + ShellQuote(first.string()));
+  SKIP_WITHOUT_MATPLOTLIB(run);
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  const RunResult again = Coverwalk("plot " + ShellQuote(dir.path().string()) +
+                                    " --out " + ShellQuote(second.string()));
+  ASSERT_EQ(again.exit_code, 0) << Describe(again);
+  EXPECT_FALSE(fs::exists(dir.path() / "figures"));
+  for (const std::string& figure : kPlanFigures) {
+    ASSERT_EQ(PngProblem(first / figure), "");
+    EXPECT_EQ(ReadAll(first / figure), ReadAll(second / figure)) << figure;
+  }
+}
+
+TEST(PlotCli, SweepFolderGivesOneFigurePerSweptParameter) {
+  TempDir dir;
+  // The sweep writer's layout: id, the parameters, then status and the
+  // results. Parameters are the columns before "status" but id; seed is the
+  // replicate, and "lp" takes one value only: neither is swept.
+  dir.Write("results.csv",
+            "id,samples,spacing,lp,seed,status,error,name,approx_cost,"
+            "exact_cost,exact_status,total_seconds\n"
+            "c0,100,0.5,clp,1,ok,,tiny,540,530,optimal,0.7\n"
+            "c1,100,0.5,clp,2,ok,,tiny,560,531,optimal,0.8\n"
+            "c2,200,0.5,clp,1,ok,,tiny,520,510,optimal,1.4\n"
+            "c3,200,0.5,clp,2,ok,,tiny,525,,time_limit,1.5\n"
+            "c4,100,1.0,clp,1,failed,exit 1,tiny,,,,\n"
+            "c5,100,1.0,clp,2,ok,,tiny,500,490,optimal,0.3\n");
+  const RunResult run = Coverwalk("plot " + ShellQuote(dir.path().string()));
+  SKIP_WITHOUT_MATPLOTLIB(run);
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  const fs::path figures = dir.path() / "figures";
+  EXPECT_EQ(SweepFigures(figures),
+            (std::vector<std::string>{"sweep_samples.png",
+                                      "sweep_spacing.png"}));
+  for (const std::string& figure : SweepFigures(figures)) {
+    EXPECT_EQ(PngProblem(figures / figure), "");
+  }
+}
+
+TEST(PlotCli, MissingFolderIsBadInput) {
+  TempDir dir;
+  const RunResult run =
+      Coverwalk("plot " + ShellQuote((dir.path() / "absent").string()));
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "no such folder")) << Describe(run);
+}
+
+TEST(PlotCli, FolderWithoutRecognisableFilesIsBadInput) {
+  TempDir dir;
+  dir.Write("notes.txt", "nothing to draw\n");
+  const RunResult run = Coverwalk("plot " + ShellQuote(dir.path().string()));
+  SKIP_WITHOUT_MATPLOTLIB(run);
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "no recognisable result files"))
+      << Describe(run);
+}
+
+TEST(PlotCli, FolderWithSomeFilesDrawsThoseAndSkipsTheOthers) {
+  TempDir dir;
+  WritePlanFolder(dir);
+  for (const char* name : {"roadmap_nodes.csv", "roadmap_edges.csv",
+                           "walk.csv", "walk_approx.csv", "walk_exact.csv",
+                           "walk_arcs.csv", "summary.json"}) {
+    fs::remove(dir.path() / name);
+  }
+  const RunResult run = Coverwalk("plot " + ShellQuote(dir.path().string()));
+  SKIP_WITHOUT_MATPLOTLIB(run);
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  const fs::path figures = dir.path() / "figures";
+  EXPECT_EQ(PngProblem(figures / "structure.png"), "");
+  EXPECT_EQ(PngProblem(figures / "coverage.png"), "");
+  EXPECT_FALSE(fs::exists(figures / "roadmap.png"));
+  EXPECT_FALSE(fs::exists(figures / "walk.png"));
+  EXPECT_TRUE(Contains(run.err, "roadmap.png skipped")) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "walk.png skipped")) << Describe(run);
+}
+
+TEST(PlotCli, MalformedFileIsBadInputNamingItButTheRestIsDrawn) {
+  TempDir dir;
+  WritePlanFolder(dir);
+  dir.Write("coverage.csv", "time,share\n0,0\n");
+  const RunResult run = Coverwalk("plot " + ShellQuote(dir.path().string()));
+  SKIP_WITHOUT_MATPLOTLIB(run);
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "coverage.csv, line 1")) << Describe(run);
+  EXPECT_EQ(PngProblem(dir.path() / "figures" / "structure.png"), "");
+  EXPECT_FALSE(fs::exists(dir.path() / "figures" / "coverage.png"));
+}
+
+}  // namespace
