@@ -1,0 +1,501 @@
+#include "experiments/plan_command.h"
+
+#include <sys/wait.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string_view>
+#include <utility>
+
+#include "core/check.h"
+#include "core/coverage_graph.h"
+#include "core/errors.h"
+#include "core/geometry.h"
+#include "core/inspection_problem.h"
+#include "core/roadmap_builder.h"
+#include "experiments/build_graph_command.h"
+#include "experiments/experiment_config.h"
+#include "experiments/mesh_info_command.h"
+#include "experiments/plot_command.h"
+#include "experiments/result_exports.h"
+#include "experiments/result_files.h"
+#include "experiments/scene_builder.h"
+#include "experiments/solve_command.h"
+#include "experiments/walk_verifier.h"
+#include "solvers/postman_solver.h"
+
+namespace coverwalk {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+std::string Num(double v, int precision = 6) {
+  std::ostringstream out;
+  out.precision(precision);
+  out << v;
+  return out.str();
+}
+
+std::string Position(const Vec3& p) {
+  return "(" + Num(p.x()) + ", " + Num(p.y()) + ", " + Num(p.z()) + ")";
+}
+
+void Row(std::ostream& out, const std::string& name, const std::string& value) {
+  out << "  " << std::left << std::setw(30) << name << value << "\n";
+}
+
+// The generalised winding number of the scene's triangles around `p`
+// (Jacobson et al. 2013): the sum of the triangles' signed solid angles over
+// 4 pi, by Van Oosterom and Strackee's formula. About 1 inside a closed,
+// outward-oriented part, 0 outside it.
+double WindingNumber(const TriangleMesh& mesh, const Vec3& p) {
+  double sum = 0.0;
+  for (int32_t t = 0; t < mesh.num_triangles(); ++t) {
+    const Vec3 a = mesh.Corner(t, 0) - p;
+    const Vec3 b = mesh.Corner(t, 1) - p;
+    const Vec3 c = mesh.Corner(t, 2) - p;
+    const double la = a.norm();
+    const double lb = b.norm();
+    const double lc = c.norm();
+    const double numerator = a.dot(b.cross(c));
+    const double denominator =
+        la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
+    sum += 2.0 * std::atan2(numerator, denominator);
+  }
+  return sum / (4.0 * kPi);
+}
+
+// The roadmap builder checks q0 too, but only after DIR exists and without
+// the enclosure test: a start inside a closed part passes the collision
+// check (the vehicle touches no triangle) yet can never reach the outside
+// surfaces it must inspect.
+void CheckStart(const InspectionProblem& problem, const Configuration& q0,
+                bool from_config) {
+  const std::string what = from_config
+                               ? "start.position " + Position(q0.position)
+                               : "the automatic start " + Position(q0.position);
+  const std::string fix =
+      from_config ? "; give a start.position outside the structure, or leave "
+                    "the start section out to have one chosen"
+                  : "";
+  if (!problem.cspace().Contains(q0)) {
+    throw InputError(what + " (pitch " + Num(q0.pitch * 180.0 / kPi) +
+                     " deg) is outside the C-space box" + fix);
+  }
+  if (!problem.validator().IsFree(q0)) {
+    throw InputError(what + " is in collision: the vehicle sphere (radius " +
+                     Num(problem.validator().vehicle().radius) +
+                     " m) touches the structure" + fix);
+  }
+  const double winding = WindingNumber(problem.scene().mesh(), q0.position);
+  if (std::abs(winding) > 0.5) {
+    throw InputError(what + " is inside the structure (winding number " +
+                     Num(winding, 3) +
+                     " of the scene's triangles): the vehicle could never "
+                     "reach the surfaces it must inspect" +
+                     fix);
+  }
+}
+
+std::string ShellQuote(const std::string& s) {
+  std::string out = "'";
+  for (const char c : s) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+// Runs the figure script (experiments/plot_command.h finds it and a Python
+// with matplotlib); returns the stdout line that says where the figures are,
+// or why there are none.
+std::string DrawFigures(const std::string& dir) {
+  const std::string script = FindPlotScript();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(script, ec)) {
+    return "figures skipped: " + script + " not found";
+  }
+  std::string error;
+  const std::string python = FindPlotPython(&error);
+  if (python.empty()) return "figures skipped: " + error;
+  // The script's own output goes to stderr: stdout is the summary.
+  const std::string command = ShellQuote(python) + " " + ShellQuote(script) +
+                              " " + ShellQuote(dir) + " 1>&2";
+  const int status = std::system(command.c_str());
+  if (status != 0) {
+    const int code =
+        status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    return "figures skipped: " +
+           std::filesystem::path(script).filename().string() +
+           " failed (exit " + std::to_string(code) + ", see stderr)";
+  }
+  return "figures in " + dir + "/figures";
+}
+
+// One JSON value as text (JsonWriter::Finish without the newline).
+template <typename Fn>
+std::string JsonText(Fn&& write) {
+  JsonWriter json;
+  write(json);
+  std::string text = json.Finish();
+  if (!text.empty() && text.back() == '\n') text.pop_back();
+  return text;
+}
+
+// A JSON object assembled from values already in text form (JsonWriter has
+// no way to embed one writer's output in another's).
+class JsonObjectText {
+ public:
+  void Add(std::string_view key, std::string value) {
+    text_ +=
+        (text_.empty() ? "{" : ", ") + JsonQuote(key) + ": " + std::move(value);
+  }
+  std::string Finish() const { return (text_.empty() ? "{" : text_) + "}"; }
+
+ private:
+  std::string text_;
+};
+
+double NullIfNegative(double s) { return s < 0.0 ? std::nan("") : s; }
+
+struct ModeRun {
+  PostmanSolution solution;
+  std::optional<WalkVerifyResult> verification;  // when there is a walk
+};
+
+std::string ModeJson(const ModeRun& run) {
+  std::string block = JsonText(
+      [&](JsonWriter& j) { WritePostmanSolutionJson(run.solution, &j); });
+  CW_CHECK(!block.empty() && block.back() == '}', "plan: mode JSON");
+  block.pop_back();
+  block += ", \"verification\": ";
+  if (!run.verification) {
+    block += "null}";
+    return block;
+  }
+  const WalkVerifyResult& v = *run.verification;
+  block += JsonText([&](JsonWriter& j) {
+    j.BeginObject();
+    j.Field("verified", v.verified());
+    j.Field("covered", v.covered_targets);
+    j.Field("observable", v.observable_targets);
+    j.Field("collision_arcs", v.collision_arcs);
+    j.Key("problems").BeginArray();
+    for (const std::string& p : v.problems) j.String(p);
+    j.EndArray();
+    j.EndObject();
+  });
+  block += "}";
+  return block;
+}
+
+void PrintMode(std::ostream& out, const ModeRun& run) {
+  const PostmanSolution& s = run.solution;
+  out << (s.mode == PostmanMode::kApproximate ? "approximate" : "exact")
+      << " walk (" << PostmanStatusName(s.status) << ", "
+      << LpBackendKindName(s.lp) << ")\n";
+  if (!s.has_walk()) {
+    Row(out, "Message", s.message);
+    return;
+  }
+  Row(out, "Cost [m]", Num(s.cost));
+  Row(out, "Bound [m]", Num(s.bound));
+  std::ostringstream gap;
+  gap << std::fixed << std::setprecision(2) << 100.0 * s.gap << "%";
+  Row(out, "Gap", gap.str());
+  Row(out, "Steps in subtours / in path",
+      std::to_string(s.subtour_steps) + " / " + std::to_string(s.total_steps));
+  if (s.mode == PostmanMode::kApproximate) {
+    Row(out, "Subtours", std::to_string(s.subtours));
+  }
+  Row(out, "Solve time [s]", Num(s.seconds, 4));
+  if (run.verification) {
+    const WalkVerifyResult& v = *run.verification;
+    Row(out, "Verification",
+        std::string(WalkVerifyStatusName(v.status)) + " (covers " +
+            std::to_string(v.covered_targets) + "/" +
+            std::to_string(v.observable_targets) + ", " +
+            std::to_string(v.collision_arcs) + " colliding arcs, " +
+            std::to_string(v.num_problems) + " problems)");
+    for (const std::string& p : v.problems) Row(out, "Problem", p);
+  }
+}
+
+}  // namespace
+
+int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
+  const auto start = Clock::now();
+  if (args.mode != "both" && args.mode != "exact" && args.mode != "approx") {
+    throw InputError("--mode: '" + args.mode +
+                     "' is not a mode (accepted: both, exact, approx)");
+  }
+  if (args.threads < 0) {
+    throw InputError("--threads: " + std::to_string(args.threads) +
+                     " is out of range (accepted: threads >= 0, 0 = all "
+                     "cores)");
+  }
+  if (args.out.empty()) throw InputError("--out: an output folder is needed");
+  const bool is_config = IsConfigPath(args.input);
+  if (!is_config && !args.overrides.empty()) {
+    throw InputError("--set " + args.overrides.front() + ": " + args.input +
+                     " is a mesh file, and --set needs a config file (.yaml); "
+                     "write a config with the mesh as its part to change a "
+                     "key");
+  }
+
+  // Config, scene, structure, start: all input errors surface here, before
+  // DIR exists.
+  ExperimentConfig config =
+      is_config ? LoadExperimentConfig(args.input, args.overrides)
+                : MeshFileExperimentConfig(args.input);
+  if (args.seed) {
+    config.seed = *args.seed;
+    config.planner.seed = *args.seed;
+  }
+  config.planner.threads = args.threads;
+  config.planner.progress = !args.quiet;
+  config.solver.search.verbosity =
+      args.quiet ? 0 : std::max(config.solver.search.verbosity, 1);
+  const std::string name = std::filesystem::path(args.input).stem().string();
+
+  err << "plan: " << name << ": building the scene\n" << std::flush;
+  BuiltScene built = BuildScene(config);
+  const int32_t triangles = built.scene->num_inspected_triangles();
+  const int32_t parts = static_cast<int32_t>(built.parts.size());
+  const InspectionProblem problem(std::move(built.scene),
+                                  std::move(built.structure), config.sonar,
+                                  config.vehicle, config.cspace);
+  const Configuration q0 =
+      config.start ? *config.start : problem.DefaultStart();
+  CheckStart(problem, q0, config.start.has_value());
+  const double scene_seconds = SecondsSince(start);
+  err << "plan: scene: " << problem.structure().size() << " structure nodes on "
+      << triangles << " inspected triangles, start " << Position(q0.position)
+      << " (" << Num(scene_seconds, 3) << " s)\n"
+      << std::flush;
+
+  EnsureDirectory(args.out);
+
+  // Roadmap.
+  const RoadmapBuilder builder(config.planner, problem.sonar(),
+                               problem.validator());
+  const RoadmapResult roadmap = builder.Build(q0);
+  const CoverageGraph& graph = roadmap.graph;
+  err << "plan: roadmap: " << roadmap.OneLine() << "\n" << std::flush;
+
+  // Both modes on the same graph; the exact one starts from the approximate
+  // walk when solver.use_approximate_incumbent (solved then even in --mode
+  // exact, but not reported).
+  const bool want_approx = args.mode != "exact";
+  const bool want_exact = args.mode != "approx";
+  std::optional<ModeRun> approx;
+  std::optional<ModeRun> exact;
+  PostmanSolution approx_solution;
+  if (want_approx || config.solver.use_approximate_incumbent) {
+    approx_solution = SolveApproximatePostman(graph, config.solver);
+    err << "plan: " << approx_solution.BriefReport() << "\n" << std::flush;
+    if (want_approx) approx = ModeRun{approx_solution, std::nullopt};
+  }
+  if (want_exact) {
+    const PostmanSolution* incumbent =
+        config.solver.use_approximate_incumbent ? &approx_solution : nullptr;
+    exact = ModeRun{SolveExactPostman(graph, config.solver, incumbent),
+                    std::nullopt};
+    err << "plan: " << exact->solution.BriefReport() << "\n" << std::flush;
+  }
+
+  // Verification of every walk, re-simulated from the models.
+  WalkVerifyOptions verify_options;
+  verify_options.threads = args.threads;
+  double verify_seconds = 0.0;
+  for (std::optional<ModeRun>* run : {&approx, &exact}) {
+    if (!*run || !(*run)->solution.has_walk()) continue;
+    (*run)->verification =
+        VerifyWalk(problem, graph, (*run)->solution.walk, verify_options);
+    verify_seconds += (*run)->verification->seconds;
+    err << "plan: " << PostmanModeName((*run)->solution.mode) << " "
+        << (*run)->verification->BriefReport() << "\n"
+        << std::flush;
+  }
+
+  // Files; summary.json last.
+  const std::string& dir = args.out;
+  SaveCoverageGraph(graph, dir + "/graph.cwg");
+  std::vector<LabelledWalk> walks;
+  for (const std::optional<ModeRun>* run : {&approx, &exact}) {
+    if (!*run || !(*run)->solution.has_walk()) continue;
+    const PostmanSolution& s = (*run)->solution;
+    const std::string mode = PostmanModeName(s.mode);
+    WriteFileAtomically(dir + "/walk_" + mode + ".csv", WalkCsv(graph, s.walk));
+    WriteFileAtomically(dir + "/walk_" + mode + ".ply", WalkPly(graph, s.walk));
+    walks.push_back(LabelledWalk{mode, s.walk, s.connecting});
+  }
+  const PostmanSolution* main_walk =
+      exact && exact->solution.has_walk()     ? &exact->solution
+      : approx && approx->solution.has_walk() ? &approx->solution
+                                              : nullptr;
+  if (main_walk != nullptr) {
+    WriteFileAtomically(dir + "/walk.csv", WalkCsv(graph, main_walk->walk));
+  }
+  WriteFileAtomically(dir + "/walk_arcs.csv", WalkArcsCsv(graph, walks));
+  WriteFileAtomically(dir + "/coverage.csv",
+                      CoverageTraceCsv(roadmap.trace, graph.num_targets));
+  WriteFileAtomically(
+      dir + "/structure_nodes.csv",
+      StructureNodesCsv(problem.structure(), graph.unobservable));
+  WriteFileAtomically(dir + "/roadmap_nodes.csv", RoadmapNodesCsv(graph));
+  WriteFileAtomically(dir + "/roadmap_edges.csv", RoadmapEdgesCsv(graph));
+  WriteFileAtomically(dir + "/structure.ply",
+                      StructurePly(problem.structure()));
+  WriteFileAtomically(dir + "/mesh.obj", SceneObj(problem.scene()));
+  WriteFileAtomically(dir + "/roadmap.ply", RoadmapPly(graph));
+
+  JsonObjectText summary;
+  summary.Add("format", JsonQuote("coverwalk-plan-summary"));
+  summary.Add("version", "1");
+  summary.Add("name", JsonQuote(name));
+  summary.Add("config", JsonQuote(args.input));
+  summary.Add("seed", std::to_string(config.seed));
+  summary.Add("overrides", JsonText([&](JsonWriter& j) {
+                j.BeginArray();
+                for (const std::string& o : args.overrides) j.String(o);
+                j.EndArray();
+              }));
+  summary.Add("structure", JsonText([&](JsonWriter& j) {
+                j.BeginObject();
+                j.Field("nodes", problem.structure().size());
+                j.Field("triangles", triangles);
+                j.Field("parts", parts);
+                j.EndObject();
+              }));
+  summary.Add("roadmap", JsonText([&](JsonWriter& j) {
+                j.BeginObject();
+                j.Field("status", RoadmapStatusName(roadmap.status));
+                j.Field("graph_nodes", graph.num_nodes());
+                j.Field("graph_edges", graph.num_arcs() / 2);
+                j.Field("arcs", graph.num_arcs());
+                j.Field("seconds_to_95", NullIfNegative(roadmap.seconds_to_95));
+                j.Field("seconds_to_100",
+                        NullIfNegative(roadmap.seconds_to_100));
+                j.Field("seconds", roadmap.seconds);
+                j.Field("coverage", roadmap.coverage());
+                j.Key("unobservable").BeginArray();
+                for (const UnobservableNode& u : graph.unobservable) {
+                  j.BeginObject();
+                  j.Field("node", u.node);
+                  j.Key("position").BeginArray();
+                  j.Number(u.position.x()).Number(u.position.y());
+                  j.Number(u.position.z());
+                  j.EndArray();
+                  j.Field("reason", u.reason);
+                  j.EndObject();
+                }
+                j.EndArray();
+                j.Field("samples", roadmap.samples);
+                j.Field("view_searches", roadmap.view_searches);
+                j.EndObject();
+              }));
+  if (approx) summary.Add("approx", ModeJson(*approx));
+  if (exact) summary.Add("exact", ModeJson(*exact));
+  const double nan = std::nan("");
+  auto cost_of = [&](const std::optional<ModeRun>& run) {
+    return run && run->solution.has_walk() ? run->solution.cost : nan;
+  };
+  const double approx_cost = cost_of(approx);
+  const double exact_cost = cost_of(exact);
+  summary.Add("comparison", JsonText([&](JsonWriter& j) {
+                j.BeginObject();
+                j.Field("approx_cost", approx_cost);
+                j.Field("exact_cost", exact_cost);
+                j.Field("exact_bound", exact ? exact->solution.bound : nan);
+                j.Field("exact_gap", exact && exact->solution.has_walk()
+                                         ? exact->solution.gap
+                                         : nan);
+                j.Field("saving", approx_cost > 0.0
+                                      ? 1.0 - exact_cost / approx_cost
+                                      : nan);
+                j.EndObject();
+              }));
+  const double total_seconds = SecondsSince(start);
+  summary.Add("seconds", JsonText([&](JsonWriter& j) {
+                j.BeginObject();
+                j.Field("scene", scene_seconds);
+                j.Field("roadmap", roadmap.seconds);
+                j.Field("approx", approx ? approx->solution.seconds : nan);
+                j.Field("exact", exact ? exact->solution.seconds : nan);
+                j.Field("verify", verify_seconds);
+                j.Field("total", total_seconds);
+                j.EndObject();
+              }));
+  WriteFileAtomically(dir + "/summary.json", summary.Finish() + "\n");
+  err << "plan: results written to " << dir << " (" << Num(total_seconds, 3)
+      << " s)\n"
+      << std::flush;
+
+  // Table I.
+  out << FormatRoadmapSummary(problem.structure().size(), triangles, roadmap);
+  if (approx) PrintMode(out, *approx);
+  if (exact) PrintMode(out, *exact);
+  if (std::isfinite(approx_cost) && std::isfinite(exact_cost) &&
+      approx_cost > 0.0) {
+    out << "comparison\n";
+    Row(out, "Exact saving vs approximate",
+        Num(100.0 * (1.0 - exact_cost / approx_cost), 3) + "%");
+  }
+  out << "results in " << dir << "\n" << std::flush;
+  out << (args.figures ? DrawFigures(dir)
+                       : std::string("figures skipped: --no-figures"))
+      << "\n"
+      << std::flush;
+  return kExitOk;
+}
+
+void RegisterPlanCommand(CLI::App& app, CommandAction* action) {
+  auto args = std::make_shared<PlanArgs>();
+  auto seed = std::make_shared<uint64_t>(0);
+  auto no_figures = std::make_shared<bool>(false);
+  CLI::App* sub = app.add_subcommand(
+      "plan",
+      "The whole experiment: roadmap, approximate and exact walks, "
+      "verification, result files and figures in one folder");
+  sub->add_option("input", args->input,
+                  "Experiment config (.yaml, .yml) or mesh file (STL, OBJ, "
+                  "PLY, OFF, DAE: one inspected part, every default)")
+      ->required();
+  sub->add_option("-o,--out", args->out, "Output folder")->required();
+  sub->add_option(
+      "--set", args->overrides,
+      "Override a config key, e.g. --set planner.k=20 (repeatable)");
+  CLI::Option* seed_option =
+      sub->add_option("--seed", *seed, "Replaces the config's seed");
+  sub->add_option("--threads", args->threads,
+                  "Threads (0 = all cores); results do not depend on it");
+  sub->add_option("--mode", args->mode, "both, exact or approx")
+      ->capture_default_str();
+  sub->add_flag("--no-figures", *no_figures, "Do not draw figures/");
+  sub->add_flag("-q,--quiet", args->quiet,
+                "No progress lines of the roadmap builder and the solver");
+  sub->callback([args, seed, seed_option, no_figures, action] {
+    if (seed_option->count() > 0) args->seed = *seed;
+    args->figures = !*no_figures;
+    *action = [args] { return RunPlan(*args, std::cout, std::cerr); };
+  });
+}
+
+}  // namespace coverwalk

@@ -1,0 +1,77 @@
+// `coverwalk plan <config.yaml | mesh file> --out DIR [--set key=value ...]
+//  [--seed N] [--threads N] [--mode both|exact|approx] [--no-figures]
+//  [--quiet]`: the whole experiment of one config, end to end:
+//
+//   config -> scene + structure (BuildScene, InspectionProblem)
+//          -> start q0 (config start: or InspectionProblem::DefaultStart)
+//          -> roadmap (RoadmapBuilder with config.planner)
+//          -> approximate and/or exact postman walk on that one graph
+//             (config.solver; exact starts from the approximate walk)
+//          -> VerifyWalk on every walk (re-simulated, nothing cached trusted)
+//          -> DIR: summary.json, graph.cwg, walks, CSV tables and PLY/OBJ
+//             exports (experiments/result_exports.h), figures/.
+//
+// The output folder is a contract shared with `table`, `sweep` and the figure
+// script: file names, CSV headers and summary.json keys (in order) are those
+// of the plan contract (issue 4/4), repeated in RunPlan's comment below.
+//
+// Bad input (config, --set, a missing mesh, a start in collision, outside
+// the C-space box or enclosed by the structure) throws InputError before DIR
+// is created; every file is written atomically and summary.json last, so
+// "DIR/summary.json exists" means "the run finished". A mode that finds no
+// walk is not an error: its status says so (exit 0).
+//
+// stdout: the Table-I summary (the roadmap block of build-graph, then one
+// block per mode with cost, bound, gap, steps and the verification verdict),
+// then "results in DIR" and "figures in DIR/figures" (or "figures skipped:
+// <why>"). stderr: one line per stage and, unless --quiet, the progress lines
+// of the roadmap builder and of the branch-and-cut.
+#pragma once
+
+#include <cstdint>
+#include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "experiments/command.h"
+
+namespace CLI {
+class App;
+}  // namespace CLI
+
+namespace coverwalk {
+
+struct PlanArgs {
+  std::string input;                   // config (.yaml, .yml) or mesh file
+  std::string out;                     // output directory
+  std::vector<std::string> overrides;  // --set key=value (configs only)
+  std::optional<uint64_t> seed;        // replaces the config's seed
+  int threads = 0;                     // 0 = all cores (results do not
+                                       // depend on it, only times)
+  std::string mode = "both";           // both | exact | approx
+  bool figures = true;  // run experiments/scripts/plot_results.py
+  bool quiet = false;   // no builder / solver progress lines
+};
+
+void RegisterPlanCommand(CLI::App& app, CommandAction* action);
+
+// Runs the experiment; the summary goes to `out`, stage lines to `err`.
+//
+// DIR contents:
+//   summary.json        {"format": "coverwalk-plan-summary", "version": 1,
+//                        "name", "config", "seed", "overrides", "structure",
+//                        "roadmap", "approx", "exact", "comparison",
+//                        "seconds"}; a mode not run is absent, unknown
+//                        numbers are null;
+//   graph.cwg           SaveCoverageGraph;
+//   walk.csv            the exact walk (the approximate one when exact has
+//                       none), walk_approx.csv, walk_exact.csv (WalkCsv);
+//   walk_arcs.csv, coverage.csv, structure_nodes.csv, roadmap_nodes.csv,
+//   roadmap_edges.csv, structure.ply, mesh.obj, roadmap.ply,
+//   walk_approx.ply, walk_exact.ply (experiments/result_exports.h);
+//   figures/            by plot_results.py when python3 and matplotlib are
+//                       available (a note on stdout otherwise).
+int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err);
+
+}  // namespace coverwalk

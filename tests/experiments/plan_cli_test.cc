@@ -1,0 +1,430 @@
+// End-to-end tests of `coverwalk plan`: run the executable on the fastest
+// configs (cubes, sphere) and on a bare mesh file, and check the output
+// folder against the plan contract (plan_command.h): every file, the
+// summary's keys and verdicts, the walk files, the exports, determinism, and
+// that bad input exits 2 without leaving a summary.json.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tests/test_support.h"
+
+namespace {
+
+using coverwalk::test::Contains;
+using coverwalk::test::TempDir;
+
+namespace fs = std::filesystem;
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string ShellQuote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+// Runs `coverwalk <args>` (args already shell-quoted as needed).
+RunResult Coverwalk(const std::string& args) {
+  TempDir dir;
+  const fs::path out = dir.path() / "stdout";
+  const fs::path err = dir.path() / "stderr";
+  const std::string command = ShellQuote(COVERWALK_BINARY) + " " + args +
+                              " > " + ShellQuote(out.string()) + " 2> " +
+                              ShellQuote(err.string());
+  const int status = std::system(command.c_str());
+  RunResult run;
+  if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
+  run.out = ReadAll(out);
+  run.err = ReadAll(err);
+  return run;
+}
+
+std::string SourcePath(const std::string& relative) {
+  return ShellQuote(std::string(COVERWALK_SOURCE_DIR) + "/" + relative);
+}
+
+std::string Describe(const RunResult& run) {
+  return "exit " + std::to_string(run.exit_code) + "\n--- stdout\n" + run.out +
+         "--- stderr\n" + run.err;
+}
+
+// `coverwalk plan <input> --out <dir> --no-figures --quiet <extra>`.
+RunResult Plan(const std::string& input, const fs::path& dir,
+               const std::string& extra = "") {
+  return Coverwalk("plan " + input + " --out " + ShellQuote(dir.string()) +
+                   " --no-figures --quiet " + extra);
+}
+
+// The value of a dotted key path in the compact JSON the summary holds,
+// e.g. "exact.verification.verified": each component is searched for as
+// `"name": ` after the previous one (the summary's keys are in contract
+// order, so the first match after a section's key is that section's).
+// Returns the raw token (number, true/false/null, or a quoted string).
+std::string JsonField(const std::string& json, const std::string& path) {
+  size_t at = 0;
+  std::istringstream parts(path);
+  std::string part;
+  while (std::getline(parts, part, '.')) {
+    const std::string key = "\"" + part + "\": ";
+    at = json.find(key, at);
+    if (at == std::string::npos) return "<missing " + path + ">";
+    at += key.size();
+  }
+  size_t end = at;
+  if (json[at] == '"') {
+    end = json.find('"', at + 1) + 1;
+  } else {
+    while (end < json.size() && json[end] != ',' && json[end] != '}' &&
+           json[end] != ']') {
+      ++end;
+    }
+  }
+  return json.substr(at, end - at);
+}
+
+double JsonNumber(const std::string& json, const std::string& path) {
+  const std::string token = JsonField(json, path);
+  try {
+    return std::stod(token);
+  } catch (...) {
+    ADD_FAILURE() << path << " is not a number: " << token;
+    return 0.0;
+  }
+}
+
+// Data lines of a CSV file (all lines but the header).
+long CsvRows(const fs::path& path) {
+  std::istringstream lines(ReadAll(path));
+  std::string line;
+  long rows = -1;
+  while (std::getline(lines, line)) {
+    if (!line.empty()) ++rows;
+  }
+  return rows;
+}
+
+// The count of "element <name> N" in a PLY header (-1 when absent).
+long PlyElementCount(const std::string& ply, const std::string& name) {
+  std::istringstream lines(ply);
+  std::string line;
+  while (std::getline(lines, line) && line != "end_header") {
+    std::istringstream words(line);
+    std::string element, element_name;
+    long count = -1;
+    if (words >> element >> element_name >> count && element == "element" &&
+        element_name == name) {
+      return count;
+    }
+  }
+  return -1;
+}
+
+// Lines after end_header.
+long PlyBodyLines(const std::string& ply) {
+  const size_t at = ply.find("end_header\n");
+  if (at == std::string::npos) return -1;
+  std::istringstream lines(ply.substr(at + 11));
+  std::string line;
+  long count = 0;
+  while (std::getline(lines, line)) ++count;
+  return count;
+}
+
+const char* const kContractFiles[] = {
+    "summary.json",      "graph.cwg",           "walk.csv",
+    "walk_approx.csv",   "walk_exact.csv",      "walk_arcs.csv",
+    "coverage.csv",      "structure_nodes.csv", "roadmap_nodes.csv",
+    "roadmap_edges.csv", "structure.ply",       "mesh.obj",
+    "roadmap.ply",       "walk_exact.ply",      "walk_approx.ply"};
+
+TEST(PlanCli, WritesEveryContractFileAndAVerifiedSummary) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "cubes";
+  const RunResult run = Plan(SourcePath("configs/cubes.yaml"), dir);
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  for (const char* name : kContractFiles) {
+    EXPECT_TRUE(fs::is_regular_file(dir / name)) << name;
+  }
+  EXPECT_TRUE(Contains(run.out, "roadmap (complete)")) << run.out;
+  EXPECT_TRUE(Contains(run.out, "results in " + dir.string())) << run.out;
+  EXPECT_TRUE(Contains(run.out, "figures skipped: --no-figures")) << run.out;
+
+  const std::string json = ReadAll(dir / "summary.json");
+  EXPECT_EQ(json.rfind("{\"format\": \"coverwalk-plan-summary\", "
+                       "\"version\": 1, \"name\": \"cubes\"",
+                       0),
+            0u)
+      << json;
+  EXPECT_EQ(JsonField(json, "seed"), "1");
+  EXPECT_EQ(JsonField(json, "structure.nodes"), "84");
+  EXPECT_EQ(JsonField(json, "roadmap.status"), "\"complete\"");
+  EXPECT_EQ(JsonField(json, "approx.verification.verified"), "true");
+  EXPECT_EQ(JsonField(json, "exact.verification.verified"), "true");
+  const double approx_cost = JsonNumber(json, "comparison.approx_cost");
+  const double exact_cost = JsonNumber(json, "comparison.exact_cost");
+  EXPECT_GT(exact_cost, 0.0);
+  EXPECT_LE(exact_cost, approx_cost * (1.0 + 1e-9));
+  EXPECT_DOUBLE_EQ(JsonNumber(json, "approx.cost"), approx_cost);
+  EXPECT_DOUBLE_EQ(JsonNumber(json, "exact.cost"), exact_cost);
+  // The keys of the contract, in order.
+  size_t last = 0;
+  for (const char* key :
+       {"\"format\"", "\"version\"", "\"name\"", "\"config\"", "\"seed\"",
+        "\"overrides\"", "\"structure\"", "\"roadmap\"", "\"approx\"",
+        "\"exact\"", "\"comparison\"", "\"seconds\""}) {
+    const size_t at = json.find(key, last);
+    ASSERT_NE(at, std::string::npos) << key << " missing or out of order";
+    last = at;
+  }
+
+  // walk.csv is the exact walk: a depot row plus one row per step.
+  const long exact_steps =
+      static_cast<long>(JsonNumber(json, "exact.steps_in_path"));
+  const long approx_steps =
+      static_cast<long>(JsonNumber(json, "approx.steps_in_path"));
+  EXPECT_EQ(CsvRows(dir / "walk.csv"), exact_steps + 1);
+  EXPECT_EQ(ReadAll(dir / "walk.csv"), ReadAll(dir / "walk_exact.csv"));
+  EXPECT_EQ(CsvRows(dir / "walk_approx.csv"), approx_steps + 1);
+  // walk_arcs.csv: both walks; the approximate one has connecting arcs
+  // exactly when it has more steps than its subtours.
+  EXPECT_EQ(CsvRows(dir / "walk_arcs.csv"), approx_steps + exact_steps);
+  const std::string arcs = ReadAll(dir / "walk_arcs.csv");
+  EXPECT_EQ(arcs.rfind("mode,step,arc,tail,head,kind\n", 0), 0u);
+  const long approx_subtour_steps =
+      static_cast<long>(JsonNumber(json, "approx.steps_in_subtours"));
+  EXPECT_EQ(Contains(arcs, ",connecting\n"),
+            approx_subtour_steps < approx_steps)
+      << arcs;
+  // The arcs marked connecting are Algorithm 5's paths: their costs (from
+  // roadmap_edges.csv) add up to the summary's connecting_cost.
+  std::vector<double> arc_cost;
+  {
+    std::istringstream edge_lines(ReadAll(dir / "roadmap_edges.csv"));
+    std::string edge_line;
+    std::getline(edge_lines, edge_line);  // header
+    while (std::getline(edge_lines, edge_line)) {
+      arc_cost.push_back(std::stod(edge_line.substr(edge_line.rfind(',') + 1)));
+    }
+  }
+  double connecting_cost = 0.0;
+  {
+    std::istringstream lines(arcs);
+    std::string line;
+    while (std::getline(lines, line)) {
+      if (line.rfind("approx,", 0) != 0 || !Contains(line, ",connecting")) {
+        continue;
+      }
+      std::istringstream fields(line);
+      std::string mode, step, arc;
+      std::getline(fields, mode, ',');
+      std::getline(fields, step, ',');
+      std::getline(fields, arc, ',');
+      connecting_cost += arc_cost.at(static_cast<size_t>(std::stol(arc)));
+    }
+  }
+  EXPECT_NEAR(connecting_cost, JsonNumber(json, "approx.connecting_cost"),
+              1e-6);
+  // The exact walk is one connected walk: no connecting arcs.
+  std::istringstream arc_lines(arcs);
+  std::string arc_line;
+  while (std::getline(arc_lines, arc_line)) {
+    if (arc_line.rfind("exact,", 0) == 0) {
+      EXPECT_TRUE(Contains(arc_line, ",subtour")) << arc_line;
+    }
+  }
+  EXPECT_EQ(CsvRows(dir / "structure_nodes.csv"), 84);
+  EXPECT_EQ(CsvRows(dir / "roadmap_nodes.csv"),
+            static_cast<long>(JsonNumber(json, "roadmap.graph_nodes")));
+  EXPECT_EQ(CsvRows(dir / "roadmap_edges.csv"),
+            static_cast<long>(JsonNumber(json, "roadmap.arcs")));
+  EXPECT_EQ(ReadAll(dir / "coverage.csv")
+                .rfind("seconds,samples,graph_nodes,covered,fraction\n", 0),
+            0u);
+
+  // The saved graph and walk pass `coverwalk verify` on their own.
+  const RunResult verify =
+      Coverwalk("verify " + SourcePath("configs/cubes.yaml") + " --graph " +
+                ShellQuote((dir / "graph.cwg").string()) + " --walk " +
+                ShellQuote((dir / "walk.csv").string()) + " --quiet");
+  EXPECT_EQ(verify.exit_code, 0) << Describe(verify);
+}
+
+TEST(PlanCli, PlyFilesDeclareTheirVertexAndEdgeCounts) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "sphere";
+  const RunResult run = Plan(SourcePath("configs/sphere.yaml"), dir);
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  const std::string json = ReadAll(dir / "summary.json");
+
+  const std::string structure = ReadAll(dir / "structure.ply");
+  EXPECT_EQ(structure.rfind("ply\n", 0), 0u);
+  EXPECT_EQ(PlyElementCount(structure, "vertex"), 482);
+  EXPECT_EQ(PlyBodyLines(structure), 482);
+
+  const std::string roadmap = ReadAll(dir / "roadmap.ply");
+  EXPECT_EQ(roadmap.rfind("ply\n", 0), 0u);
+  EXPECT_EQ(PlyElementCount(roadmap, "vertex"),
+            static_cast<long>(JsonNumber(json, "roadmap.graph_nodes")));
+  EXPECT_EQ(PlyElementCount(roadmap, "edge"),
+            static_cast<long>(JsonNumber(json, "roadmap.graph_edges")));
+  EXPECT_EQ(PlyBodyLines(roadmap), PlyElementCount(roadmap, "vertex") +
+                                       PlyElementCount(roadmap, "edge"));
+
+  for (const char* mode : {"approx", "exact"}) {
+    const std::string walk =
+        ReadAll(dir / (std::string("walk_") + mode + ".ply"));
+    const long steps = static_cast<long>(
+        JsonNumber(json, std::string(mode) + ".steps_in_path"));
+    EXPECT_EQ(walk.rfind("ply\n", 0), 0u) << mode;
+    EXPECT_EQ(PlyElementCount(walk, "vertex"), steps + 1) << mode;
+    EXPECT_EQ(PlyElementCount(walk, "edge"), steps) << mode;
+  }
+
+  // mesh.obj: the sphere's 482 vertices and 960 triangles, all inspected.
+  const std::string obj = ReadAll(dir / "mesh.obj");
+  std::istringstream lines(obj);
+  std::string line;
+  long vertices = 0, faces = 0;
+  while (std::getline(lines, line)) {
+    vertices += line.rfind("v ", 0) == 0;
+    faces += line.rfind("f ", 0) == 0;
+  }
+  EXPECT_EQ(vertices, 482);
+  EXPECT_EQ(faces, 960);
+  EXPECT_TRUE(Contains(obj, "\ng inspected\n"));
+  EXPECT_FALSE(Contains(obj, "\ng obstacle\n"));
+}
+
+TEST(PlanCli, SameConfigAndSeedGiveIdenticalResults) {
+  TempDir tmp;
+  const fs::path a = tmp.path() / "a";
+  const fs::path b = tmp.path() / "b";
+  const RunResult run_a =
+      Plan(SourcePath("configs/sphere.yaml"), a, "--seed 3 --threads 1");
+  const RunResult run_b =
+      Plan(SourcePath("configs/sphere.yaml"), b, "--seed 3 --threads 2");
+  ASSERT_EQ(run_a.exit_code, 0) << Describe(run_a);
+  ASSERT_EQ(run_b.exit_code, 0) << Describe(run_b);
+  for (const char* name :
+       {"walk.csv", "walk_approx.csv", "walk_arcs.csv", "graph.cwg",
+        "roadmap_edges.csv", "structure_nodes.csv", "roadmap.ply"}) {
+    EXPECT_EQ(ReadAll(a / name), ReadAll(b / name)) << name;
+  }
+  const std::string json_a = ReadAll(a / "summary.json");
+  const std::string json_b = ReadAll(b / "summary.json");
+  EXPECT_EQ(JsonField(json_a, "seed"), "3");
+  for (const char* key :
+       {"roadmap.graph_nodes", "roadmap.arcs", "roadmap.samples", "approx.cost",
+        "approx.steps_in_path", "exact.cost", "exact.bound",
+        "exact.steps_in_path", "comparison.saving"}) {
+    EXPECT_EQ(JsonField(json_a, key), JsonField(json_b, key)) << key;
+  }
+}
+
+TEST(PlanCli, BareMeshFilePlansWithDefaults) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "cube";
+  const RunResult run = Plan(SourcePath("tests/data/cube_ascii.stl"), dir);
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  const std::string json = ReadAll(dir / "summary.json");
+  EXPECT_EQ(JsonField(json, "name"), "\"cube_ascii\"");
+  EXPECT_EQ(JsonField(json, "exact.verification.verified"), "true");
+  EXPECT_EQ(JsonField(json, "structure.parts"), "1");
+}
+
+TEST(PlanCli, ModeApproxLeavesTheExactModeOut) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "approx";
+  const RunResult run =
+      Plan(SourcePath("configs/cubes.yaml"), dir, "--mode approx");
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  const std::string json = ReadAll(dir / "summary.json");
+  EXPECT_FALSE(Contains(json, "\"exact\": {")) << json;
+  EXPECT_EQ(JsonField(json, "approx.verification.verified"), "true");
+  EXPECT_EQ(JsonField(json, "comparison.exact_cost"), "null");
+  // walk.csv falls back to the approximate walk.
+  EXPECT_EQ(ReadAll(dir / "walk.csv"), ReadAll(dir / "walk_approx.csv"));
+  EXPECT_FALSE(fs::exists(dir / "walk_exact.csv"));
+}
+
+TEST(PlanCli, MissingMeshExitsTwoWithoutSummary) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "missing";
+  const RunResult run =
+      Plan(ShellQuote((tmp.path() / "nowhere.stl").string()), dir);
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "nowhere.stl")) << run.err;
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+  EXPECT_FALSE(fs::exists(dir));  // created only once the inputs are good
+}
+
+TEST(PlanCli, UnknownOverrideKeyExitsTwo) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "bad_key";
+  const RunResult run =
+      Plan(SourcePath("configs/cubes.yaml"), dir, "--set bad.key=1");
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "bad")) << run.err;
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+}
+
+TEST(PlanCli, OverrideOnABareMeshExitsTwo) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "mesh_set";
+  const RunResult run = Plan(SourcePath("tests/data/cube_ascii.stl"), dir,
+                             "--set structure.spacing=1");
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "--set")) << run.err;
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+}
+
+TEST(PlanCli, StartInsideTheStructureExitsTwoNamingTheStart) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "inside";
+  // The sphere's centre: 5 m from every triangle, so the vehicle sphere
+  // touches nothing, but it is enclosed.
+  const RunResult run = Plan(SourcePath("configs/sphere.yaml"), dir,
+                             "--set 'start.position=[0,0,0]'");
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "start.position")) << run.err;
+  EXPECT_TRUE(Contains(run.err, "inside the structure")) << run.err;
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+}
+
+TEST(PlanCli, StartInCollisionExitsTwoNamingTheStart) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "collision";
+  // On the sphere's surface (radius 5 m): the vehicle sphere cuts it.
+  const RunResult run = Plan(SourcePath("configs/sphere.yaml"), dir,
+                             "--set 'start.position=[5.3,0,0]'");
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "start.position")) << run.err;
+  EXPECT_TRUE(Contains(run.err, "in collision")) << run.err;
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+}
+
+}  // namespace
