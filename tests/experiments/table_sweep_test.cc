@@ -1,0 +1,768 @@
+// The reports built from plan runs: the summary.json reader, `coverwalk
+// table` on hand-written summaries, and `coverwalk sweep` (cell order,
+// validation before running, reports from the cells' files, a failing cell,
+// resume after SIGKILL, shards + merge). The end-to-end sweep tests run the
+// real `plan` on configs/cubes.yaml and are skipped while the binary has no
+// `plan` verb.
+#include <fcntl.h>
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "experiments/plan_summary.h"
+#include "experiments/sweep_command.h"
+#include "experiments/table_command.h"
+#include "tests/test_support.h"
+
+namespace coverwalk {
+namespace {
+
+using test::Contains;
+using test::ErrorOf;
+using test::TempDir;
+namespace fs = std::filesystem;
+
+// ----------------------------------------------------------------- helpers
+
+struct RunResult {
+  int exit_code = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string ReadAll(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::string Quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+RunResult Coverwalk(const std::string& args) {
+  TempDir dir("coverwalk_ts_run");
+  const fs::path out = dir.path() / "stdout";
+  const fs::path err = dir.path() / "stderr";
+  const std::string command = Quote(COVERWALK_BINARY) + " " + args + " > " +
+                              Quote(out.string()) + " 2> " +
+                              Quote(err.string());
+  const int status = std::system(command.c_str());
+  RunResult run;
+  if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
+  run.out = ReadAll(out);
+  run.err = ReadAll(err);
+  return run;
+}
+
+std::string Describe(const RunResult& run) {
+  return "exit " + std::to_string(run.exit_code) + "\n--- stdout\n" + run.out +
+         "--- stderr\n" + run.err;
+}
+
+std::string Source(const std::string& relative) {
+  return std::string(COVERWALK_SOURCE_DIR) + "/" + relative;
+}
+
+bool BinaryHasPlan() {
+  static const bool has_plan = Coverwalk("plan --help").exit_code == 0;
+  return has_plan;
+}
+
+// A summary.json in the plan contract's layout with the figures given.
+struct FakeRun {
+  std::string name = "sphere";
+  int seed = 1;
+  int nodes = 482;
+  int triangles = 960;
+  int graph_nodes = 30;
+  int graph_edges = 200;
+  std::string t95 = "0.5";
+  std::string t100 = "1.5";
+  double approx_cost = 100;
+  double exact_cost = 90;
+  double exact_gap = 0;
+  int steps_sub = 20;
+  int steps_path = 25;
+  double total = 3;
+};
+
+std::string SummaryJson(const FakeRun& r) {
+  std::ostringstream j;
+  j << "{\n  \"format\": \"coverwalk-plan-summary\", \"version\": 1,\n"
+    << "  \"name\": \"" << r.name << "\", \"config\": \"configs/" << r.name
+    << ".yaml\", \"seed\": " << r.seed << ", \"overrides\": [],\n"
+    << "  \"structure\": {\"nodes\": " << r.nodes
+    << ", \"triangles\": " << r.triangles << ", \"parts\": 1},\n"
+    << "  \"roadmap\": {\"status\": \"complete\", \"graph_nodes\": "
+    << r.graph_nodes << ", \"graph_edges\": " << r.graph_edges
+    << ", \"arcs\": " << 2 * r.graph_edges << ", \"seconds_to_95\": " << r.t95
+    << ", \"seconds_to_100\": " << r.t100
+    << ", \"seconds\": 2, \"coverage\": 1, \"unobservable\": [], "
+       "\"samples\": 50, \"view_searches\": 3},\n"
+    << "  \"approx\": {\"mode\": \"approx\", \"status\": \"optimal\", "
+       "\"cost\": "
+    << r.approx_cost << ", \"gap\": 0, \"steps_in_subtours\": " << r.steps_sub
+    << ", \"steps_in_path\": " << r.steps_path
+    << ", \"seconds\": 0.5, \"presolve\": {\"seconds\": 0.1}, \"search\": "
+       "{\"seconds\": 0.3}, \"verification\": {\"verified\": true, "
+       "\"problems\": []}},\n"
+    << "  \"exact\": {\"mode\": \"exact\", \"status\": \"optimal\", \"cost\": "
+    << r.exact_cost << ", \"gap\": " << r.exact_gap
+    << ", \"steps_in_path\": 30, \"seconds\": 1.25},\n"
+    << "  \"comparison\": {\"approx_cost\": " << r.approx_cost
+    << ", \"exact_cost\": " << r.exact_cost
+    << ", \"exact_bound\": " << r.exact_cost
+    << ", \"exact_gap\": " << r.exact_gap
+    << ", \"saving\": " << 1 - r.exact_cost / r.approx_cost << "},\n"
+    << "  \"seconds\": {\"scene\": 0.1, \"roadmap\": 2, \"approx\": 0.5, "
+       "\"exact\": 1.25, \"verify\": 0.1, \"total\": "
+    << r.total << "}\n}\n";
+  return j.str();
+}
+
+// The CSV row of `csv` whose first fields are `prefix` (e.g.
+// "sphere,Sphere,3,graph_nodes,").
+std::string RowStartingWith(const std::string& csv, const std::string& prefix) {
+  std::istringstream lines(csv);
+  std::string line;
+  while (std::getline(lines, line)) {
+    if (line.rfind(prefix, 0) == 0) return line;
+  }
+  return "";
+}
+
+std::vector<std::string> SplitCsvLine(const std::string& line) {
+  std::vector<std::string> fields;
+  std::string field;
+  bool quoted = false;
+  for (size_t i = 0; i < line.size(); ++i) {
+    const char c = line[i];
+    if (quoted) {
+      if (c == '"' && i + 1 < line.size() && line[i + 1] == '"') {
+        field += '"';
+        ++i;
+      } else if (c == '"') {
+        quoted = false;
+      } else {
+        field += c;
+      }
+    } else if (c == '"') {
+      quoted = true;
+    } else if (c == ',') {
+      fields.push_back(field);
+      field.clear();
+    } else {
+      field += c;
+    }
+  }
+  fields.push_back(field);
+  return fields;
+}
+
+// results.csv as rows of column -> value.
+std::vector<std::map<std::string, std::string>> ReadCsv(const fs::path& path) {
+  std::istringstream lines(ReadAll(path));
+  std::string line;
+  std::getline(lines, line);
+  const std::vector<std::string> header = SplitCsvLine(line);
+  std::vector<std::map<std::string, std::string>> rows;
+  while (std::getline(lines, line)) {
+    const std::vector<std::string> fields = SplitCsvLine(line);
+    std::map<std::string, std::string> row;
+    for (size_t i = 0; i < header.size() && i < fields.size(); ++i) {
+      row[header[i]] = fields[i];
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+size_t CountOccurrences(const std::string& text, const std::string& part) {
+  size_t n = 0;
+  for (size_t at = text.find(part); at != std::string::npos;
+       at = text.find(part, at + 1)) {
+    ++n;
+  }
+  return n;
+}
+
+// A sweep file over configs/cubes.yaml in `dir`.
+std::string WriteSweep(const TempDir& dir, const std::string& parameters,
+                       const std::string& name = "sweep.yaml") {
+  return dir.Write(name, "config: " + Source("configs/cubes.yaml") +
+                             "\nparameters:\n" + parameters +
+                             "plan_args: [--no-figures, --quiet]\n");
+}
+
+// ------------------------------------------------------------- JSON reader
+
+TEST(JsonReader, ParsesEveryKindOfValueInOrder) {
+  const JsonValue v = ParseJson(
+      R"( {"a": [1, -2.5e1, true, false, null], "s": "x\"\u00e9\ud83d\ude00",)"
+      R"( "o": {}} )",
+      "test");
+  ASSERT_TRUE(v.is_object());
+  ASSERT_EQ(v.AsObject().size(), 3u);
+  EXPECT_EQ(v.AsObject()[0].first, "a");
+  const std::vector<JsonValue>& a = v.Find("a")->AsArray();
+  ASSERT_EQ(a.size(), 5u);
+  EXPECT_EQ(a[0].AsNumber(), 1.0);
+  EXPECT_EQ(a[1].AsNumber(), -25.0);
+  EXPECT_TRUE(a[2].AsBool());
+  EXPECT_FALSE(a[3].AsBool());
+  EXPECT_TRUE(a[4].is_null());
+  EXPECT_EQ(v.Find("s")->AsString(), "x\"\xc3\xa9\xf0\x9f\x98\x80");
+  EXPECT_TRUE(v.Find("o")->is_object());
+  EXPECT_EQ(v.Find("missing"), nullptr);
+}
+
+TEST(JsonReader, ErrorsNameTheSourceLineAndColumn) {
+  EXPECT_TRUE(
+      Contains(ErrorOf([] { ParseJson("{\n  \"a\": 1,\n  }", "f.json"); }),
+               "f.json: line 3, column 3: expected a string key"));
+  EXPECT_TRUE(Contains(ErrorOf([] { ParseJson("[1, 2", "f.json"); }),
+                       "f.json: line 1, column 6"));
+  EXPECT_TRUE(Contains(ErrorOf([] { ParseJson("{\"a\": 01}", "f.json"); }),
+                       "leading zero"));
+  EXPECT_TRUE(Contains(ErrorOf([] { ParseJson("{\"a\": 1, \"a\": 2}", "f"); }),
+                       "appears twice"));
+  EXPECT_TRUE(
+      Contains(ErrorOf([] { ParseJson("[1] x", "f"); }), "after the value"));
+  EXPECT_TRUE(Contains(ErrorOf([] { ParseJson("\"abc", "f"); }),
+                       "unterminated string"));
+  EXPECT_TRUE(Contains(ErrorOf([] { ParseJson("nul", "f"); }),
+                       "expected a JSON value"));
+}
+
+// ------------------------------------------------------------ plan summary
+
+TEST(PlanSummary, ReadsAFolderOrItsSummaryFile) {
+  TempDir dir;
+  FakeRun r;
+  r.t100 = "null";
+  dir.Write("run/summary.json", SummaryJson(r));
+  for (const std::string& path :
+       {dir.File("run"), dir.File("run/summary.json")}) {
+    const PlanSummary s = ReadPlanSummary(path);
+    EXPECT_EQ(s.name, "sphere");
+    EXPECT_EQ(s.seed, 1);
+    EXPECT_EQ(s.structure_nodes, 482);
+    EXPECT_EQ(s.graph_edges, 200);
+    EXPECT_EQ(s.seconds_to_95, 0.5);
+    EXPECT_FALSE(s.seconds_to_100.has_value());
+    EXPECT_EQ(s.approx.steps_in_path, 25);
+    EXPECT_EQ(s.approx.search_seconds, 0.3);
+    EXPECT_EQ(s.exact.status, "optimal");
+    EXPECT_EQ(s.exact_cost, 90);
+    EXPECT_EQ(s.total_seconds, 3);
+    EXPECT_EQ(s.approx.verified, true);
+  }
+}
+
+TEST(PlanSummary, ErrorsNameThePathAndWhatIsWrong) {
+  TempDir dir;
+  EXPECT_TRUE(Contains(ErrorOf([&] { ReadPlanSummary(dir.File("nowhere")); }),
+                       dir.File("nowhere") + ": no such file or folder"));
+  fs::create_directories(dir.path() / "unfinished");
+  EXPECT_TRUE(
+      Contains(ErrorOf([&] { ReadPlanSummary(dir.File("unfinished")); }),
+               "no summary.json in this folder"));
+  const std::string other = dir.Write("other.json", "{\"format\": \"x\"}");
+  EXPECT_TRUE(Contains(ErrorOf([&] { ReadPlanSummary(other); }),
+                       other + ": not a plan summary"));
+  const std::string array = dir.Write("array.json", "[1]");
+  EXPECT_TRUE(Contains(ErrorOf([&] { ReadPlanSummary(array); }),
+                       array + ": not a plan summary"));
+  const std::string broken = dir.Write("broken.json", "{\"format\": ");
+  EXPECT_TRUE(Contains(ErrorOf([&] { ReadPlanSummary(broken); }),
+                       broken + ": line 1, column 12"));
+  std::string text = SummaryJson(FakeRun{});
+  text.replace(text.find("\"graph_nodes\""), 13, "\"graph_nodez\"");
+  const std::string missing = dir.Write("missing.json", text);
+  EXPECT_TRUE(Contains(ErrorOf([&] { ReadPlanSummary(missing); }),
+                       missing + ": roadmap.graph_nodes: missing key"));
+  std::string v2 = SummaryJson(FakeRun{});
+  v2.replace(v2.find("\"version\": 1"), 12, "\"version\": 2");
+  const std::string version = dir.Write("v2.json", v2);
+  EXPECT_TRUE(Contains(ErrorOf([&] { ReadPlanSummary(version); }),
+                       "version 2 is not supported"));
+}
+
+TEST(PlanSummary, MedianIsTheMiddleOrTheMeanOfTheTwoMiddles) {
+  EXPECT_FALSE(Median({}).has_value());
+  EXPECT_EQ(Median({3}), 3);
+  EXPECT_EQ(Median({5, 1, 3}), 3);
+  EXPECT_EQ(Median({4, 1, 3, 2}), 2.5);
+  EXPECT_EQ(CsvField("a,b"), "\"a,b\"");
+  EXPECT_EQ(CsvField("say \"hi\""), "\"say \"\"hi\"\"\"");
+  EXPECT_EQ(CsvNumber(0.1), "0.1");
+  EXPECT_EQ(CsvNumber(std::nullopt), "");
+}
+
+// ------------------------------------------------------------------- table
+
+// Three sphere runs and one cubes run.
+std::vector<PlanSummary> TableRuns() {
+  std::vector<PlanSummary> runs;
+  const int graph_nodes[] = {40, 30, 34};
+  const char* t100[] = {"1.0", "null", "3.0"};
+  for (int k = 0; k < 3; ++k) {
+    FakeRun r;
+    r.seed = k + 1;
+    r.graph_nodes = graph_nodes[k];
+    r.t100 = t100[k];
+    r.approx_cost = 100 + 10 * k;  // 100, 110, 120
+    runs.push_back(
+        ParsePlanSummary(SummaryJson(r), "sphere" + std::to_string(k)));
+  }
+  FakeRun c;
+  c.name = "cubes";
+  c.nodes = 84;
+  c.triangles = 144;
+  runs.push_back(ParsePlanSummary(SummaryJson(c), "cubes"));
+  return runs;
+}
+
+TEST(Table, MapsOurStructuresToThePapersColumns) {
+  EXPECT_EQ(PaperStructureName("propeller"), "Propeller");
+  EXPECT_EQ(PaperStructureName("sphere"), "Sphere");
+  EXPECT_EQ(PaperStructureName("tubes"), "Tubes");
+  EXPECT_EQ(PaperStructureName("ship_stern"), "Ship");
+  EXPECT_FALSE(PaperStructureName("cubes").has_value());
+}
+
+TEST(Table, CsvHasMediansOverSeedsAndThePapersNumbers) {
+  const std::string csv = FormatPlanTable(TableRuns(), TableFormat::kCsv);
+  EXPECT_TRUE(Contains(csv,
+                       "structure,paper_structure,runs,figure,unit,ours,"
+                       "known,paper\n"));
+  EXPECT_EQ(RowStartingWith(csv, "sphere,Sphere,3,graph_nodes,"),
+            "sphere,Sphere,3,graph_nodes,count,34,3,785");
+  EXPECT_EQ(RowStartingWith(csv, "sphere,Sphere,3,structure_nodes,"),
+            "sphere,Sphere,3,structure_nodes,count,482,3,482");
+  // One run never reached 100%: the median of the two that did.
+  EXPECT_EQ(RowStartingWith(csv, "sphere,Sphere,3,seconds_to_100,"),
+            "sphere,Sphere,3,seconds_to_100,s,2,2,108");
+  EXPECT_EQ(RowStartingWith(csv, "sphere,Sphere,3,approx_cost,"),
+            "sphere,Sphere,3,approx_cost,m,110,3,1779");
+  EXPECT_EQ(RowStartingWith(csv, "sphere,Sphere,3,ip_seconds,"),
+            "sphere,Sphere,3,ip_seconds,s,0.3,3,110");
+  EXPECT_EQ(RowStartingWith(csv, "sphere,Sphere,3,steps_in_path,"),
+            "sphere,Sphere,3,steps_in_path,count,25,3,352");
+  EXPECT_EQ(RowStartingWith(csv, "sphere,Sphere,3,exact_cost,"),
+            "sphere,Sphere,3,exact_cost,m,90,3,");
+  // No paper column for cubes; the paper's structures come first.
+  EXPECT_EQ(RowStartingWith(csv, "cubes,,1,structure_nodes,"),
+            "cubes,,1,structure_nodes,count,84,1,");
+  EXPECT_LT(csv.find("sphere,"), csv.find("cubes,"));
+}
+
+TEST(Table, MarkdownPutsThePaperBesideOurs) {
+  const std::string md = FormatPlanTable(TableRuns(), TableFormat::kMarkdown);
+  EXPECT_TRUE(Contains(md,
+                       "| | sphere (ours, 3 runs) | Sphere (paper) | "
+                       "cubes (ours, 1 run) |\n|---|---:|---:|---:|\n"))
+      << md;
+  EXPECT_TRUE(Contains(md, "| Graph nodes | 34 | 785 | 30 |\n")) << md;
+  EXPECT_TRUE(
+      Contains(md, "| 100% coverage time [s] | 2 (2/3) | 108 | 1.5 |\n"))
+      << md;
+  EXPECT_TRUE(Contains(md,
+                       "| Length of inspection path, exact [m] | 90.0 | - "
+                       "| 90.0 |\n"))
+      << md;
+  EXPECT_TRUE(Contains(md, "| Exact gap | 0.00% | - | 0.00% |\n")) << md;
+}
+
+TEST(TableCli, WritesCsvToAFileAndMarkdownToStdout) {
+  TempDir dir;
+  FakeRun r;
+  dir.Write("a/summary.json", SummaryJson(r));
+  r.seed = 2;
+  r.graph_nodes = 50;
+  dir.Write("b/summary.json", SummaryJson(r));
+  const RunResult md = Coverwalk("table " + Quote(dir.File("a")) + " " +
+                                 Quote(dir.File("b/summary.json")));
+  ASSERT_EQ(md.exit_code, 0) << Describe(md);
+  EXPECT_TRUE(Contains(md.out, "| Graph nodes | 40 | 785 |")) << md.out;
+  const RunResult csv =
+      Coverwalk("table " + Quote(dir.File("a")) + " " + Quote(dir.File("b")) +
+                " --format csv --out " + Quote(dir.File("t.csv")));
+  ASSERT_EQ(csv.exit_code, 0) << Describe(csv);
+  EXPECT_EQ(csv.out, "");
+  EXPECT_EQ(RowStartingWith(ReadAll(dir.File("t.csv")),
+                            "sphere,Sphere,2,graph_edges,"),
+            "sphere,Sphere,2,graph_edges,count,200,2,6014");
+}
+
+TEST(TableCli, BadPathOrNonSummaryExitsWith2NamingIt) {
+  TempDir dir;
+  dir.Write("a/summary.json", SummaryJson(FakeRun{}));
+  const std::string other = dir.Write("other.json", "{\"x\": 1}");
+  for (const std::string& bad : {dir.File("missing"), other}) {
+    const RunResult run =
+        Coverwalk("table " + Quote(dir.File("a")) + " " + Quote(bad));
+    EXPECT_EQ(run.exit_code, 2) << Describe(run);
+    EXPECT_TRUE(Contains(run.err, "error: " + bad)) << Describe(run);
+    EXPECT_EQ(run.out, "");
+  }
+  const RunResult format =
+      Coverwalk("table " + Quote(dir.File("a")) + " --format html");
+  EXPECT_EQ(format.exit_code, 2) << Describe(format);
+  EXPECT_TRUE(Contains(format.err, "html")) << Describe(format);
+}
+
+// ------------------------------------------------------------------- sweep
+
+TEST(Sweep, CellsAreTheProductWithTheLastKeyFastest) {
+  TempDir dir;
+  const std::string file =
+      WriteSweep(dir, "  seed: [1, 2]\n  planner.k: [5, 10]\n");
+  const SweepSpec spec = ReadSweepSpec(file);
+  EXPECT_EQ(spec.config_path, Source("configs/cubes.yaml"));
+  const std::vector<SweepCell> cells = SweepCells(spec);
+  ASSERT_EQ(cells.size(), 4u);
+  EXPECT_EQ(PlanArguments(spec, cells[1], "D"),
+            (std::vector<std::string>{"plan", spec.config_path, "--out", "D",
+                                      "--seed", "1", "--set", "planner.k=10",
+                                      "--no-figures", "--quiet"}));
+  const RunResult run = Coverwalk("sweep " + Quote(file) + " --list");
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_EQ(run.out,
+            "000 seed=1 planner.k=5\n"
+            "001 seed=1 planner.k=10\n"
+            "002 seed=2 planner.k=5\n"
+            "003 seed=2 planner.k=10\n");
+  const RunResult shard =
+      Coverwalk("sweep " + Quote(file) + " --list --shard 1/2");
+  EXPECT_EQ(shard.out, "001 seed=1 planner.k=10\n003 seed=2 planner.k=10\n");
+}
+
+TEST(Sweep, BadSweepFilesAreRejectedNamingTheKey) {
+  TempDir dir;
+  const std::string config = Source("configs/cubes.yaml");
+  auto error = [&](const std::string& text) {
+    const std::string file = dir.Write("bad.yaml", text);
+    return ErrorOf([&] { ReadSweepSpec(file); });
+  };
+  EXPECT_TRUE(Contains(error("parameters: {seed: [1]}\n"), "config: missing"));
+  EXPECT_TRUE(Contains(error("config: " + config + "\nparams: {}\n"),
+                       "params: unknown key"));
+  EXPECT_TRUE(Contains(error("config: " + config + "\nparameters: {k: 3}\n"),
+                       "parameters.k: expected a non-empty list"));
+  EXPECT_TRUE(
+      Contains(error("config: " + config + "\nparameters: {seed: [x]}\n"),
+               "parameters.seed: 'x' is not a seed"));
+  EXPECT_TRUE(Contains(error("config: " + config + "\nplan_args: [--out=x]\n"),
+                       "plan_args: --out is set by the sweep"));
+  EXPECT_TRUE(Contains(error("config: nowhere.yaml\n"), "does not exist"));
+}
+
+TEST(Sweep, UnknownConfigKeyExitsWith2BeforeRunningAnything) {
+  TempDir dir;
+  const std::string file =
+      WriteSweep(dir, "  planner.k: [5, 10]\n  planner.kk: [1]\n");
+  const RunResult run =
+      Coverwalk("sweep " + Quote(file) + " --out " + Quote(dir.File("out")));
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "planner.kk")) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "cell 000")) << Describe(run);
+  EXPECT_FALSE(fs::exists(dir.path() / "out")) << "nothing may run";
+  // A bad value is found the same way, in the cell that has it.
+  const std::string values =
+      WriteSweep(dir, "  planner.k: [5, -1]\n", "values.yaml");
+  const RunResult bad =
+      Coverwalk("sweep " + Quote(values) + " --out " + Quote(dir.File("out")));
+  EXPECT_EQ(bad.exit_code, 2) << Describe(bad);
+  EXPECT_TRUE(Contains(bad.err, "cell 001 (planner.k=-1)")) << Describe(bad);
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+}
+
+TEST(Sweep, MergeReportsEveryCellFromItsFiles) {
+  TempDir dir;
+  const std::string file =
+      WriteSweep(dir, "  planner.k: [5, 10]\n  seed: [1, 2, 3]\n");
+  const fs::path out = dir.path() / "out";
+  // k=5: seeds 1, 2 done, 3 missing; k=10: seed 1 done, 2 failed, 3 done.
+  const std::map<std::string, double> costs = {
+      {"000", 10}, {"001", 30}, {"003", 40}, {"005", 60}};
+  for (const auto& [id, cost] : costs) {
+    FakeRun r;
+    r.name = "cubes";
+    r.approx_cost = cost;
+    r.exact_cost = cost - 1;
+    r.total = cost / 10;
+    dir.Write("out/cells/" + id + "/summary.json", SummaryJson(r));
+  }
+  dir.Write("out/cells/004/error.txt",
+            "exit code 1\nlast lines of log.txt:\nsomething, broke\n");
+  const RunResult run = Coverwalk("sweep " + Quote(file) + " --out " +
+                                  Quote(out.string()) + " --merge");
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "6 cells: 4 ok, 1 failed, 1 missing"))
+      << Describe(run);
+  const auto rows = ReadCsv(out / "results.csv");
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows[0].at("id"), "000");
+  EXPECT_EQ(rows[0].at("planner.k"), "5");
+  EXPECT_EQ(rows[0].at("seed"), "1");
+  EXPECT_EQ(rows[0].at("status"), "ok");
+  EXPECT_EQ(rows[0].at("approx_cost"), "10");
+  EXPECT_EQ(rows[0].at("exact_cost"), "9");
+  EXPECT_EQ(rows[0].at("graph_nodes"), "30");
+  EXPECT_EQ(rows[0].at("exact_status"), "optimal");
+  EXPECT_EQ(rows[2].at("status"), "missing");
+  EXPECT_EQ(rows[4].at("status"), "failed");
+  EXPECT_EQ(rows[4].at("error"), "exit code 1: something, broke");
+  const auto summary = ReadCsv(out / "summary.csv");
+  ASSERT_EQ(summary.size(), 2u);
+  EXPECT_EQ(summary[0].at("planner.k"), "5");
+  EXPECT_EQ(summary[0].count("seed"), 0u);
+  EXPECT_EQ(summary[0].at("cells"), "3");
+  EXPECT_EQ(summary[0].at("ok"), "2");
+  EXPECT_EQ(summary[0].at("approx_cost_median"), "20");
+  EXPECT_EQ(summary[1].at("approx_cost_median"), "50");
+  EXPECT_EQ(summary[1].at("approx_cost_min"), "40");
+  EXPECT_EQ(summary[1].at("approx_cost_max"), "60");
+  EXPECT_EQ(summary[1].at("exact_cost_median"), "49");
+  EXPECT_EQ(summary[1].at("total_seconds_max"), "6");
+  EXPECT_TRUE(
+      Contains(ReadAll(out / "summary.md"),
+               "| 10 | 3 | 2 | 50.0 [40.0, 60.0] | 49.0 [39.0, 59.0] |"))
+      << ReadAll(out / "summary.md");
+  EXPECT_TRUE(fs::exists(out / "sweep.json"));
+}
+
+TEST(Sweep, AChangedSweepFileIsDetectedNamingTheChange) {
+  TempDir dir;
+  const std::string out = dir.File("out");
+  const std::string file = WriteSweep(dir, "  planner.k: [5, 10]\n");
+  ASSERT_EQ(
+      Coverwalk("sweep " + Quote(file) + " --out " + Quote(out) + " --merge")
+          .exit_code,
+      0);
+  WriteSweep(dir, "  planner.k: [5, 10, 20]\n");
+  RunResult run =
+      Coverwalk("sweep " + Quote(file) + " --out " + Quote(out) + " --merge");
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err,
+                       "parameter planner.k had values [5, 10], now "
+                       "[5, 10, 20]"))
+      << Describe(run);
+  WriteSweep(dir, "  planner.k: [5, 10]\n  seed: [1]\n");
+  run = Coverwalk("sweep " + Quote(file) + " --out " + Quote(out));
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err,
+                       "parameters were [planner.k], now [planner.k, "
+                       "seed]"))
+      << Describe(run);
+}
+
+// A stand-in for `coverwalk plan`: writes a summary (graph_nodes = k) unless
+// k is 10, where it fails; counts its runs in runs.txt.
+std::string WriteFakePlan(const TempDir& dir) {
+  const std::string path = dir.Write(
+      "fake_plan.sh",
+      "#!/bin/sh\n"
+      "out=; k=7\n"
+      "while [ $# -gt 0 ]; do\n"
+      "  case \"$1\" in\n"
+      "    --out) out=\"$2\"; shift ;;\n"
+      "    --set) case \"$2\" in planner.k=*) k=\"${2#planner.k=}\" ;; esac; "
+      "shift ;;\n"
+      "  esac\n"
+      "  shift\n"
+      "done\n"
+      "echo run >> \"$out/runs.txt\"\n"
+      "echo \"planning k=$k\" >&2\n"
+      "if [ \"$k\" = 10 ]; then echo \"error: k=10 is not allowed\" >&2; "
+      "exit 2; fi\n"
+      "cat > \"$out/summary.json\" <<'EOF'\n" +
+          SummaryJson(FakeRun{}) + "EOF\n");
+  fs::permissions(path, fs::perms::owner_all);
+  return path;
+}
+
+TEST(Sweep, AFailedCellIsRecordedAndDoesNotStopTheOthers) {
+  TempDir dir;
+  const std::string file = WriteSweep(dir, "  planner.k: [5, 10, 20]\n");
+  SweepArgs args;
+  args.sweep_file = file;
+  args.out = dir.File("out");
+  args.jobs = 2;
+  args.quiet = true;
+  args.binary = WriteFakePlan(dir);
+  std::ostringstream out;
+  std::ostringstream err;
+  EXPECT_EQ(RunSweep(args, out, err), 1) << out.str() << err.str();
+  const fs::path cells = dir.path() / "out" / "cells";
+  EXPECT_TRUE(fs::exists(cells / "000" / "summary.json"));
+  EXPECT_TRUE(fs::exists(cells / "002" / "summary.json"));
+  EXPECT_FALSE(fs::exists(cells / "001" / "summary.json"));
+  const std::string error = ReadAll(cells / "001" / "error.txt");
+  EXPECT_TRUE(Contains(error, "exit code 2\n")) << error;
+  EXPECT_TRUE(Contains(error, "error: k=10 is not allowed")) << error;
+  EXPECT_TRUE(Contains(ReadAll(cells / "001" / "log.txt"), "planning k=10"));
+  const auto rows = ReadCsv(dir.path() / "out" / "results.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].at("status"), "ok");
+  EXPECT_EQ(rows[1].at("status"), "failed");
+  EXPECT_EQ(rows[1].at("error"), "exit code 2: error: k=10 is not allowed");
+  EXPECT_EQ(rows[2].at("status"), "ok");
+  // A rerun runs the failed cell only.
+  EXPECT_EQ(RunSweep(args, out, err), 1);
+  EXPECT_EQ(ReadAll(cells / "000" / "runs.txt"), "run\n");
+  EXPECT_EQ(ReadAll(cells / "001" / "runs.txt"), "run\nrun\n");
+  EXPECT_EQ(CountOccurrences(ReadAll(cells / "001" / "log.txt"),
+                             "# coverwalk sweep: attempt"),
+            2u);
+  EXPECT_EQ(ReadAll(cells / "002" / "runs.txt"), "run\n");
+}
+
+// ----------------------------------------------- sweep with the real `plan`
+
+// Starts `coverwalk <args>` in its own process group; returns its pid.
+pid_t StartInOwnGroup(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setpgid(0, 0);
+    const int devnull = ::open("/dev/null", O_WRONLY);
+    dup2(devnull, 1);
+    dup2(devnull, 2);
+    std::vector<std::string> text = {COVERWALK_BINARY};
+    text.insert(text.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : text) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(COVERWALK_BINARY, argv.data());
+    _exit(127);
+  }
+  setpgid(pid, pid);  // also from here, so the group exists before a kill
+  return pid;
+}
+
+std::vector<std::string> Figures(const fs::path& results) {
+  // Everything but the timings.
+  std::vector<std::string> rows;
+  for (const auto& row : ReadCsv(results)) {
+    std::string line;
+    for (const char* key : {"id", "seed", "planner.k", "status", "name",
+                            "graph_nodes", "graph_edges", "approx_cost",
+                            "exact_cost", "exact_gap", "exact_status"}) {
+      line += row.at(key) + ",";
+    }
+    rows.push_back(line);
+  }
+  return rows;
+}
+
+TEST(SweepWithPlan, ResumesAfterSigkillRunningEachCellOnceAndShardsMerge) {
+  if (!BinaryHasPlan()) GTEST_SKIP() << "the binary has no plan verb yet";
+  TempDir dir;
+  const std::string file =
+      WriteSweep(dir, "  seed: [1, 2]\n  planner.k: [5, 10]\n");
+  const std::string out = dir.File("single");
+  const fs::path cells = fs::path(out) / "cells";
+
+  // Kill the whole process group (sweep and its plan child) once the first
+  // cell has finished.
+  const pid_t pid =
+      StartInOwnGroup({"sweep", file, "--out", out, "--jobs", "1"});
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  std::string first_done;
+  while (first_done.empty() && std::chrono::steady_clock::now() < deadline) {
+    for (const char* id : {"000", "001", "002", "003"}) {
+      if (fs::exists(cells / id / "summary.json")) {
+        first_done = id;
+        break;
+      }
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  kill(-pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_FALSE(first_done.empty()) << "no cell finished within 60 s";
+  EXPECT_FALSE(fs::exists(fs::path(out) / "results.csv"));
+  std::vector<std::string> done_before;
+  std::map<std::string, fs::file_time_type> written;
+  for (const char* id : {"000", "001", "002", "003"}) {
+    if (fs::exists(cells / id / "summary.json")) {
+      done_before.push_back(id);
+      written[id] = fs::last_write_time(cells / id / "summary.json");
+    }
+  }
+  ASSERT_LT(done_before.size(), 4u) << "the kill came too late to test resume";
+
+  const RunResult rerun =
+      Coverwalk("sweep " + Quote(file) + " --out " + Quote(out) + " --quiet");
+  ASSERT_EQ(rerun.exit_code, 0) << Describe(rerun);
+  EXPECT_TRUE(Contains(rerun.out, "4 cells: 4 ok, 0 failed, 0 missing"))
+      << Describe(rerun);
+  for (const char* id : {"000", "001", "002", "003"}) {
+    const std::string log = ReadAll(cells / id / "log.txt");
+    const size_t attempts = CountOccurrences(log, "# coverwalk sweep: attempt");
+    if (written.count(id) != 0) {
+      EXPECT_EQ(attempts, 1u) << "cell " << id << " ran again:\n" << log;
+      EXPECT_EQ(fs::last_write_time(cells / id / "summary.json"), written[id]);
+    } else {
+      EXPECT_GE(attempts, 1u) << id;
+      EXPECT_LE(attempts, 2u) << id;  // at most the killed one and the rerun
+    }
+  }
+  // A third run has nothing to do.
+  const RunResult again =
+      Coverwalk("sweep " + Quote(file) + " --out " + Quote(out) + " --quiet");
+  ASSERT_EQ(again.exit_code, 0) << Describe(again);
+  EXPECT_EQ(CountOccurrences(ReadAll(cells / first_done / "log.txt"),
+                             "# coverwalk sweep: attempt"),
+            1u);
+
+  // Two shards into one folder, then --merge: the same figures.
+  const std::string sharded = dir.File("sharded");
+  for (const char* shard : {"0/2", "1/2"}) {
+    const RunResult run =
+        Coverwalk("sweep " + Quote(file) + " --out " + Quote(sharded) +
+                  " --shard " + shard + " --quiet");
+    ASSERT_EQ(run.exit_code, 0) << Describe(run);
+    EXPECT_TRUE(Contains(run.out, "--merge")) << Describe(run);
+  }
+  EXPECT_FALSE(fs::exists(fs::path(sharded) / "results.csv"));
+  const RunResult merge = Coverwalk("sweep " + Quote(file) + " --out " +
+                                    Quote(sharded) + " --merge");
+  ASSERT_EQ(merge.exit_code, 0) << Describe(merge);
+  const std::vector<std::string> single =
+      Figures(fs::path(out) / "results.csv");
+  EXPECT_EQ(single.size(), 4u);
+  EXPECT_EQ(Figures(fs::path(sharded) / "results.csv"), single);
+  for (const auto& row : ReadCsv(fs::path(out) / "results.csv")) {
+    EXPECT_EQ(row.at("name"), "cubes");
+    EXPECT_FALSE(row.at("approx_cost").empty());
+  }
+}
+
+}  // namespace
+}  // namespace coverwalk
