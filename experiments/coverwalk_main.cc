@@ -10,7 +10,11 @@
 #include "experiments/build_graph_command.h"
 #include "experiments/command.h"
 #include "experiments/mesh_info_command.h"
+#include "experiments/plan_command.h"
+#include "experiments/plot_command.h"
 #include "experiments/solve_command.h"
+#include "experiments/sweep_command.h"
+#include "experiments/table_command.h"
 #include "experiments/verify_command.h"
 
 #ifndef COVERWALK_VERSION
@@ -37,6 +41,10 @@ int main(int argc, char** argv) {
   RegisterBuildGraphCommand(app, &action);
   RegisterSolveCommand(app, &action);
   RegisterVerifyCommand(app, &action);
+  RegisterTableCommand(app, &action);
+  RegisterSweepCommand(app, &action);
+  RegisterPlanCommand(app, &action);
+  RegisterPlotCommand(app, &action);
 
   try {
     app.parse(argc, argv);
