@@ -190,6 +190,17 @@ Cell Summarise(const Group& g, const Figure& f) {
   return c;
 }
 
+// ours / paper for times and path lengths (the rows where a ratio says
+// something across machines and structures); none for counts.
+std::optional<double> RatioToPaper(const Group& g, const Figure& f,
+                                   const Cell& c) {
+  if (g.paper == nullptr || f.paper_row < 0 || !c.median) return std::nullopt;
+  if (f.unit != Unit::kSeconds && f.unit != Unit::kMetres) return std::nullopt;
+  const double paper = g.paper->values[static_cast<size_t>(f.paper_row)];
+  if (!(paper > 0.0)) return std::nullopt;
+  return *c.median / paper;
+}
+
 std::string Markdown(const std::vector<Group>& groups) {
   std::ostringstream out;
   out << "Table I (Englot & Hover 2010): ours, the median over each "
@@ -198,11 +209,13 @@ std::string Markdown(const std::vector<Group>& groups) {
   for (const Group& g : groups) {
     out << " " << g.name << " (ours, " << g.runs.size()
         << (g.runs.size() == 1 ? " run" : " runs") << ") |";
-    if (g.paper != nullptr) out << " " << g.paper->paper_name << " (paper) |";
+    if (g.paper != nullptr) {
+      out << " " << g.paper->paper_name << " (paper) | ratio |";
+    }
   }
   out << "\n|---|";
   for (const Group& g : groups)
-    out << (g.paper != nullptr ? "---:|---:|" : "---:|");
+    out << (g.paper != nullptr ? "---:|---:|---:|" : "---:|");
   out << "\n";
   for (const Figure& f : Figures()) {
     out << "| " << f.label << " |";
@@ -224,6 +237,9 @@ std::string Markdown(const std::vector<Group>& groups) {
                              g.paper->values[static_cast<size_t>(f.paper_row)])
                     : std::string("-"))
             << " |";
+        const std::optional<double> ratio = RatioToPaper(g, f, c);
+        out << " " << (ratio ? Printf("%.3g", *ratio) : std::string("-"))
+            << " |";
       }
     }
     out << "\n";
@@ -233,7 +249,8 @@ std::string Markdown(const std::vector<Group>& groups) {
 
 std::string Csv(const std::vector<Group>& groups) {
   std::ostringstream out;
-  out << "structure,paper_structure,runs,figure,unit,ours,known,paper\n";
+  out << "structure,paper_structure,runs,figure,unit,ours,known,paper,"
+         "ratio_to_paper\n";
   for (const Group& g : groups) {
     for (const Figure& f : Figures()) {
       const Cell c = Summarise(g, f);
@@ -245,7 +262,7 @@ std::string Csv(const std::vector<Group>& groups) {
           << (g.paper != nullptr ? g.paper->paper_name : "") << ","
           << g.runs.size() << "," << f.key << "," << UnitName(f.unit) << ","
           << CsvNumber(c.median) << "," << c.known << "," << CsvNumber(paper)
-          << "\n";
+          << "," << CsvNumber(RatioToPaper(g, f, c)) << "\n";
     }
   }
   return out.str();

@@ -1,17 +1,23 @@
 #!/usr/bin/env bash
 # The README's first command: install the dependencies, build coverwalk and
-# run the main job on the bundled examples.
+# run the main job, `coverwalk plan`, on the bundled examples: the paper's
+# sphere (generated) and the ship stern (the bundled real mesh in tests/data:
+# running gear inspected, hull an obstacle).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 bash experiments/scripts/install_deps.sh
 cmake --preset release
 cmake --build --preset release
 echo
-echo "== coverwalk mesh-info configs/sphere.yaml --spacing 0   (the paper's sphere)"
-./build/experiments/coverwalk mesh-info configs/sphere.yaml --spacing 0
-echo
 echo "== coverwalk mesh-info configs/stern_section.yaml   (a bundled real mesh)"
 ./build/experiments/coverwalk mesh-info configs/stern_section.yaml
 echo
-echo "== coverwalk build-graph configs/ship_stern.yaml --out build/ship_stern.cwg   (roadmap to full coverage)"
-./build/experiments/coverwalk build-graph configs/ship_stern.yaml --out build/ship_stern.cwg
+echo "== coverwalk plan configs/sphere.yaml --out build/plan/sphere   (the paper's sphere)"
+./build/experiments/coverwalk plan configs/sphere.yaml --out build/plan/sphere --quiet
+echo
+echo "== coverwalk plan configs/ship_stern.yaml --out build/plan/ship_stern   (exact mode limited to 30 s)"
+./build/experiments/coverwalk plan configs/ship_stern.yaml --out build/plan/ship_stern \
+  --set solver.time_limit=30 --quiet
+echo
+echo "Results: build/plan/sphere and build/plan/ship_stern (summary.json, walk.csv,"
+echo "graph.cwg, PLY/OBJ exports); figures in build/plan/*/figures/*.png."

@@ -357,43 +357,44 @@ TEST(Table, CsvHasMediansOverSeedsAndThePapersNumbers) {
   const std::string csv = FormatPlanTable(TableRuns(), TableFormat::kCsv);
   EXPECT_TRUE(Contains(csv,
                        "structure,paper_structure,runs,figure,unit,ours,"
-                       "known,paper\n"));
+                       "known,paper,ratio_to_paper\n"));
   EXPECT_EQ(RowStartingWith(csv, "sphere,Sphere,3,graph_nodes,"),
-            "sphere,Sphere,3,graph_nodes,count,34,3,785");
+            "sphere,Sphere,3,graph_nodes,count,34,3,785,");
   EXPECT_EQ(RowStartingWith(csv, "sphere,Sphere,3,structure_nodes,"),
-            "sphere,Sphere,3,structure_nodes,count,482,3,482");
-  // One run never reached 100%: the median of the two that did.
+            "sphere,Sphere,3,structure_nodes,count,482,3,482,");
+  // One run never reached 100%: the median of the two that did. Times and
+  // lengths also give ours / paper (2 / 108).
   EXPECT_EQ(RowStartingWith(csv, "sphere,Sphere,3,seconds_to_100,"),
-            "sphere,Sphere,3,seconds_to_100,s,2,2,108");
+            "sphere,Sphere,3,seconds_to_100,s,2,2,108,0.018518518518518517");
   EXPECT_EQ(RowStartingWith(csv, "sphere,Sphere,3,approx_cost,"),
-            "sphere,Sphere,3,approx_cost,m,110,3,1779");
+            "sphere,Sphere,3,approx_cost,m,110,3,1779,0.061832490163012926");
   EXPECT_EQ(RowStartingWith(csv, "sphere,Sphere,3,ip_seconds,"),
-            "sphere,Sphere,3,ip_seconds,s,0.3,3,110");
+            "sphere,Sphere,3,ip_seconds,s,0.3,3,110,0.002727272727272727");
   EXPECT_EQ(RowStartingWith(csv, "sphere,Sphere,3,steps_in_path,"),
-            "sphere,Sphere,3,steps_in_path,count,25,3,352");
+            "sphere,Sphere,3,steps_in_path,count,25,3,352,");
   EXPECT_EQ(RowStartingWith(csv, "sphere,Sphere,3,exact_cost,"),
-            "sphere,Sphere,3,exact_cost,m,90,3,");
+            "sphere,Sphere,3,exact_cost,m,90,3,,");
   // No paper column for cubes; the paper's structures come first.
   EXPECT_EQ(RowStartingWith(csv, "cubes,,1,structure_nodes,"),
-            "cubes,,1,structure_nodes,count,84,1,");
+            "cubes,,1,structure_nodes,count,84,1,,");
   EXPECT_LT(csv.find("sphere,"), csv.find("cubes,"));
 }
 
 TEST(Table, MarkdownPutsThePaperBesideOurs) {
   const std::string md = FormatPlanTable(TableRuns(), TableFormat::kMarkdown);
   EXPECT_TRUE(Contains(md,
-                       "| | sphere (ours, 3 runs) | Sphere (paper) | "
-                       "cubes (ours, 1 run) |\n|---|---:|---:|---:|\n"))
+                       "| | sphere (ours, 3 runs) | Sphere (paper) | ratio | "
+                       "cubes (ours, 1 run) |\n|---|---:|---:|---:|---:|\n"))
       << md;
-  EXPECT_TRUE(Contains(md, "| Graph nodes | 34 | 785 | 30 |\n")) << md;
+  EXPECT_TRUE(Contains(md, "| Graph nodes | 34 | 785 | - | 30 |\n")) << md;
   EXPECT_TRUE(
-      Contains(md, "| 100% coverage time [s] | 2 (2/3) | 108 | 1.5 |\n"))
+      Contains(md, "| 100% coverage time [s] | 2 (2/3) | 108 | 0.0185 | 1.5 |\n"))
       << md;
   EXPECT_TRUE(Contains(md,
                        "| Length of inspection path, exact [m] | 90.0 | - "
-                       "| 90.0 |\n"))
+                       "| - | 90.0 |\n"))
       << md;
-  EXPECT_TRUE(Contains(md, "| Exact gap | 0.00% | - | 0.00% |\n")) << md;
+  EXPECT_TRUE(Contains(md, "| Exact gap | 0.00% | - | - | 0.00% |\n")) << md;
 }
 
 TEST(TableCli, WritesCsvToAFileAndMarkdownToStdout) {
@@ -406,7 +407,7 @@ TEST(TableCli, WritesCsvToAFileAndMarkdownToStdout) {
   const RunResult md = Coverwalk("table " + Quote(dir.File("a")) + " " +
                                  Quote(dir.File("b/summary.json")));
   ASSERT_EQ(md.exit_code, 0) << Describe(md);
-  EXPECT_TRUE(Contains(md.out, "| Graph nodes | 40 | 785 |")) << md.out;
+  EXPECT_TRUE(Contains(md.out, "| Graph nodes | 40 | 785 | - |")) << md.out;
   const RunResult csv =
       Coverwalk("table " + Quote(dir.File("a")) + " " + Quote(dir.File("b")) +
                 " --format csv --out " + Quote(dir.File("t.csv")));
@@ -414,7 +415,7 @@ TEST(TableCli, WritesCsvToAFileAndMarkdownToStdout) {
   EXPECT_EQ(csv.out, "");
   EXPECT_EQ(RowStartingWith(ReadAll(dir.File("t.csv")),
                             "sphere,Sphere,2,graph_edges,"),
-            "sphere,Sphere,2,graph_edges,count,200,2,6014");
+            "sphere,Sphere,2,graph_edges,count,200,2,6014,");
 }
 
 TEST(TableCli, BadPathOrNonSummaryExitsWith2NamingIt) {
