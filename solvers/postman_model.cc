@@ -11,10 +11,9 @@
 
 namespace coverwalk {
 
-PostmanModel BuildPostmanModel(const CoverageGraph& graph) {
-  constexpr const char* kWhat = "BuildPostmanModel";
+void ValidatePostmanGraph(const CoverageGraph& graph, const char* what) {
   if (graph.num_nodes() == 0) {
-    throw InputError(std::string(kWhat) +
+    throw InputError(std::string(what) +
                      ": the graph is empty (no nodes); a depot node is "
                      "required");
   }
@@ -22,12 +21,17 @@ PostmanModel BuildPostmanModel(const CoverageGraph& graph) {
     const double cost = graph.arcs[static_cast<size_t>(a)].cost;
     if (!std::isfinite(cost) || cost < 0.0) {
       std::ostringstream out;
-      out << kWhat << ": arc " << a << " has cost " << cost
+      out << what << ": arc " << a << " has cost " << cost
           << "; arc costs must be finite and >= 0";
       throw InputError(out.str());
     }
   }
-  graph.Validate(kWhat);
+  graph.Validate(what);
+}
+
+PostmanModel BuildPostmanModel(const CoverageGraph& graph) {
+  constexpr const char* kWhat = "BuildPostmanModel";
+  ValidatePostmanGraph(graph, kWhat);
 
   const int32_t depot = graph.depot;
   std::vector<LpTerm> depot_terms;

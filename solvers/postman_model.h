@@ -45,4 +45,9 @@ struct PostmanModel {
 // CoverageGraph invariant (CoverageGraph::Validate).
 PostmanModel BuildPostmanModel(const CoverageGraph& graph);
 
+// The input checks every postman solver shares: InputError (prefixed by
+// `what`) for a graph without nodes, an arc with a negative or non-finite
+// cost (naming the arc), or any broken CoverageGraph invariant.
+void ValidatePostmanGraph(const CoverageGraph& graph, const char* what);
+
 }  // namespace coverwalk

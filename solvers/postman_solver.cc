@@ -11,6 +11,7 @@
 #include "core/check.h"
 #include "core/errors.h"
 #include "solvers/postman_mip.h"
+#include "solvers/postman_model.h"
 
 namespace coverwalk {
 
@@ -22,23 +23,6 @@ double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
-void ValidateGraph(const CoverageGraph& graph, const char* what) {
-  if (graph.num_nodes() == 0) {
-    throw InputError(std::string(what) +
-                     ": the graph is empty (no nodes); a depot node is "
-                     "required");
-  }
-  for (int32_t a = 0; a < graph.num_arcs(); ++a) {
-    const double cost = graph.arcs[static_cast<size_t>(a)].cost;
-    if (!std::isfinite(cost) || cost < 0.0) {
-      std::ostringstream out;
-      out << what << ": arc " << a << " has cost " << cost
-          << "; arc costs must be finite and >= 0";
-      throw InputError(out.str());
-    }
-  }
-  graph.Validate(what);
-}
 
 void ThrowIfInvalid(const PostmanSolverOptions& options) {
   std::string error;
@@ -284,7 +268,7 @@ std::string PostmanSolution::FullReport() const {
 PostmanSolution SolveApproximatePostman(const CoverageGraph& graph,
                                         const PostmanSolverOptions& options) {
   const auto start = Clock::now();
-  ValidateGraph(graph, "SolveApproximatePostman");
+  ValidatePostmanGraph(graph, "SolveApproximatePostman");
   ThrowIfInvalid(options);
   Prepared prepared = Prepare(graph, options);
   PostmanSolution s =
@@ -331,7 +315,7 @@ PostmanSolution SolveExactPostman(const CoverageGraph& graph,
                                   const PostmanSolverOptions& options,
                                   const PostmanSolution* approximate) {
   const auto start = Clock::now();
-  ValidateGraph(graph, "SolveExactPostman");
+  ValidatePostmanGraph(graph, "SolveExactPostman");
   ThrowIfInvalid(options);
   PostmanSolution approx_storage;
   if (approximate == nullptr && options.use_approximate_incumbent) {

@@ -13,64 +13,28 @@
 #include <string>
 #include <vector>
 
+#include "tests/experiments/cli_support.h"
 #include "tests/test_support.h"
 
 namespace {
+
+using coverwalk::test::Coverwalk;
+using coverwalk::test::Describe;
+using coverwalk::test::ReadAll;
+using coverwalk::test::RunResult;
+using coverwalk::test::ShellQuote;
+using coverwalk::test::SourcePath;
 
 using coverwalk::test::Contains;
 using coverwalk::test::TempDir;
 
 namespace fs = std::filesystem;
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
-std::string ShellQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      out += "'\\''";
-    } else {
-      out += c;
-    }
-  }
-  return out + "'";
-}
 
-// Runs `coverwalk <args>` (args already shell-quoted as needed).
-RunResult Coverwalk(const std::string& args) {
-  TempDir dir;
-  const fs::path out = dir.path() / "stdout";
-  const fs::path err = dir.path() / "stderr";
-  const std::string command = ShellQuote(COVERWALK_BINARY) + " " + args +
-                              " > " + ShellQuote(out.string()) + " 2> " +
-                              ShellQuote(err.string());
-  const int status = std::system(command.c_str());
-  RunResult run;
-  if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-  run.out = ReadAll(out);
-  run.err = ReadAll(err);
-  return run;
-}
 
-std::string SourcePath(const std::string& relative) {
-  return ShellQuote(std::string(COVERWALK_SOURCE_DIR) + "/" + relative);
-}
 
-std::string Describe(const RunResult& run) {
-  return "exit " + std::to_string(run.exit_code) + "\n--- stdout\n" + run.out +
-         "--- stderr\n" + run.err;
-}
 
 // `coverwalk plan <input> --out <dir> --no-figures --quiet <extra>`.
 RunResult Plan(const std::string& input, const fs::path& dir,

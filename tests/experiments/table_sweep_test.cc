@@ -24,10 +24,18 @@
 #include "experiments/plan_summary.h"
 #include "experiments/sweep_command.h"
 #include "experiments/table_command.h"
+#include "tests/experiments/cli_support.h"
 #include "tests/test_support.h"
 
 namespace coverwalk {
 namespace {
+
+using coverwalk::test::Coverwalk;
+using coverwalk::test::Describe;
+using coverwalk::test::ReadAll;
+using coverwalk::test::RunResult;
+using coverwalk::test::ShellQuote;
+using coverwalk::test::SourcePath;
 
 using test::Contains;
 using test::ErrorOf;
@@ -36,50 +44,10 @@ namespace fs = std::filesystem;
 
 // ----------------------------------------------------------------- helpers
 
-struct RunResult {
-  int exit_code = -1;
-  std::string out;
-  std::string err;
-};
 
-std::string ReadAll(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
-std::string Quote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      out += "'\\''";
-    } else {
-      out += c;
-    }
-  }
-  return out + "'";
-}
 
-RunResult Coverwalk(const std::string& args) {
-  TempDir dir("coverwalk_ts_run");
-  const fs::path out = dir.path() / "stdout";
-  const fs::path err = dir.path() / "stderr";
-  const std::string command = Quote(COVERWALK_BINARY) + " " + args + " > " +
-                              Quote(out.string()) + " 2> " +
-                              Quote(err.string());
-  const int status = std::system(command.c_str());
-  RunResult run;
-  if (status != -1 && WIFEXITED(status)) run.exit_code = WEXITSTATUS(status);
-  run.out = ReadAll(out);
-  run.err = ReadAll(err);
-  return run;
-}
 
-std::string Describe(const RunResult& run) {
-  return "exit " + std::to_string(run.exit_code) + "\n--- stdout\n" + run.out +
-         "--- stderr\n" + run.err;
-}
 
 std::string Source(const std::string& relative) {
   return std::string(COVERWALK_SOURCE_DIR) + "/" + relative;
@@ -404,13 +372,13 @@ TEST(TableCli, WritesCsvToAFileAndMarkdownToStdout) {
   r.seed = 2;
   r.graph_nodes = 50;
   dir.Write("b/summary.json", SummaryJson(r));
-  const RunResult md = Coverwalk("table " + Quote(dir.File("a")) + " " +
-                                 Quote(dir.File("b/summary.json")));
+  const RunResult md = Coverwalk("table " + ShellQuote(dir.File("a")) + " " +
+                                 ShellQuote(dir.File("b/summary.json")));
   ASSERT_EQ(md.exit_code, 0) << Describe(md);
   EXPECT_TRUE(Contains(md.out, "| Graph nodes | 40 | 785 | - |")) << md.out;
   const RunResult csv =
-      Coverwalk("table " + Quote(dir.File("a")) + " " + Quote(dir.File("b")) +
-                " --format csv --out " + Quote(dir.File("t.csv")));
+      Coverwalk("table " + ShellQuote(dir.File("a")) + " " + ShellQuote(dir.File("b")) +
+                " --format csv --out " + ShellQuote(dir.File("t.csv")));
   ASSERT_EQ(csv.exit_code, 0) << Describe(csv);
   EXPECT_EQ(csv.out, "");
   EXPECT_EQ(RowStartingWith(ReadAll(dir.File("t.csv")),
@@ -424,13 +392,13 @@ TEST(TableCli, BadPathOrNonSummaryExitsWith2NamingIt) {
   const std::string other = dir.Write("other.json", "{\"x\": 1}");
   for (const std::string& bad : {dir.File("missing"), other}) {
     const RunResult run =
-        Coverwalk("table " + Quote(dir.File("a")) + " " + Quote(bad));
+        Coverwalk("table " + ShellQuote(dir.File("a")) + " " + ShellQuote(bad));
     EXPECT_EQ(run.exit_code, 2) << Describe(run);
     EXPECT_TRUE(Contains(run.err, "error: " + bad)) << Describe(run);
     EXPECT_EQ(run.out, "");
   }
   const RunResult format =
-      Coverwalk("table " + Quote(dir.File("a")) + " --format html");
+      Coverwalk("table " + ShellQuote(dir.File("a")) + " --format html");
   EXPECT_EQ(format.exit_code, 2) << Describe(format);
   EXPECT_TRUE(Contains(format.err, "html")) << Describe(format);
 }
@@ -449,7 +417,7 @@ TEST(Sweep, CellsAreTheProductWithTheLastKeyFastest) {
             (std::vector<std::string>{"plan", spec.config_path, "--out", "D",
                                       "--seed", "1", "--set", "planner.k=10",
                                       "--no-figures", "--quiet"}));
-  const RunResult run = Coverwalk("sweep " + Quote(file) + " --list");
+  const RunResult run = Coverwalk("sweep " + ShellQuote(file) + " --list");
   ASSERT_EQ(run.exit_code, 0) << Describe(run);
   EXPECT_EQ(run.out,
             "000 seed=1 planner.k=5\n"
@@ -457,7 +425,7 @@ TEST(Sweep, CellsAreTheProductWithTheLastKeyFastest) {
             "002 seed=2 planner.k=5\n"
             "003 seed=2 planner.k=10\n");
   const RunResult shard =
-      Coverwalk("sweep " + Quote(file) + " --list --shard 1/2");
+      Coverwalk("sweep " + ShellQuote(file) + " --list --shard 1/2");
   EXPECT_EQ(shard.out, "001 seed=1 planner.k=10\n003 seed=2 planner.k=10\n");
 }
 
@@ -486,7 +454,7 @@ TEST(Sweep, UnknownConfigKeyExitsWith2BeforeRunningAnything) {
   const std::string file =
       WriteSweep(dir, "  planner.k: [5, 10]\n  planner.kk: [1]\n");
   const RunResult run =
-      Coverwalk("sweep " + Quote(file) + " --out " + Quote(dir.File("out")));
+      Coverwalk("sweep " + ShellQuote(file) + " --out " + ShellQuote(dir.File("out")));
   EXPECT_EQ(run.exit_code, 2) << Describe(run);
   EXPECT_TRUE(Contains(run.err, "planner.kk")) << Describe(run);
   EXPECT_TRUE(Contains(run.err, "cell 000")) << Describe(run);
@@ -495,7 +463,7 @@ TEST(Sweep, UnknownConfigKeyExitsWith2BeforeRunningAnything) {
   const std::string values =
       WriteSweep(dir, "  planner.k: [5, -1]\n", "values.yaml");
   const RunResult bad =
-      Coverwalk("sweep " + Quote(values) + " --out " + Quote(dir.File("out")));
+      Coverwalk("sweep " + ShellQuote(values) + " --out " + ShellQuote(dir.File("out")));
   EXPECT_EQ(bad.exit_code, 2) << Describe(bad);
   EXPECT_TRUE(Contains(bad.err, "cell 001 (planner.k=-1)")) << Describe(bad);
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
@@ -519,8 +487,8 @@ TEST(Sweep, MergeReportsEveryCellFromItsFiles) {
   }
   dir.Write("out/cells/004/error.txt",
             "exit code 1\nlast lines of log.txt:\nsomething, broke\n");
-  const RunResult run = Coverwalk("sweep " + Quote(file) + " --out " +
-                                  Quote(out.string()) + " --merge");
+  const RunResult run = Coverwalk("sweep " + ShellQuote(file) + " --out " +
+                                  ShellQuote(out.string()) + " --merge");
   ASSERT_EQ(run.exit_code, 0) << Describe(run);
   EXPECT_TRUE(Contains(run.out, "6 cells: 4 ok, 1 failed, 1 missing"))
       << Describe(run);
@@ -561,19 +529,19 @@ TEST(Sweep, AChangedSweepFileIsDetectedNamingTheChange) {
   const std::string out = dir.File("out");
   const std::string file = WriteSweep(dir, "  planner.k: [5, 10]\n");
   ASSERT_EQ(
-      Coverwalk("sweep " + Quote(file) + " --out " + Quote(out) + " --merge")
+      Coverwalk("sweep " + ShellQuote(file) + " --out " + ShellQuote(out) + " --merge")
           .exit_code,
       0);
   WriteSweep(dir, "  planner.k: [5, 10, 20]\n");
   RunResult run =
-      Coverwalk("sweep " + Quote(file) + " --out " + Quote(out) + " --merge");
+      Coverwalk("sweep " + ShellQuote(file) + " --out " + ShellQuote(out) + " --merge");
   EXPECT_EQ(run.exit_code, 2) << Describe(run);
   EXPECT_TRUE(Contains(run.err,
                        "parameter planner.k had values [5, 10], now "
                        "[5, 10, 20]"))
       << Describe(run);
   WriteSweep(dir, "  planner.k: [5, 10]\n  seed: [1]\n");
-  run = Coverwalk("sweep " + Quote(file) + " --out " + Quote(out));
+  run = Coverwalk("sweep " + ShellQuote(file) + " --out " + ShellQuote(out));
   EXPECT_EQ(run.exit_code, 2) << Describe(run);
   EXPECT_TRUE(Contains(run.err,
                        "parameters were [planner.k], now [planner.k, "
@@ -719,7 +687,7 @@ TEST(SweepWithPlan, ResumesAfterSigkillRunningEachCellOnceAndShardsMerge) {
   ASSERT_LT(done_before.size(), 4u) << "the kill came too late to test resume";
 
   const RunResult rerun =
-      Coverwalk("sweep " + Quote(file) + " --out " + Quote(out) + " --quiet");
+      Coverwalk("sweep " + ShellQuote(file) + " --out " + ShellQuote(out) + " --quiet");
   ASSERT_EQ(rerun.exit_code, 0) << Describe(rerun);
   EXPECT_TRUE(Contains(rerun.out, "4 cells: 4 ok, 0 failed, 0 missing"))
       << Describe(rerun);
@@ -736,7 +704,7 @@ TEST(SweepWithPlan, ResumesAfterSigkillRunningEachCellOnceAndShardsMerge) {
   }
   // A third run has nothing to do.
   const RunResult again =
-      Coverwalk("sweep " + Quote(file) + " --out " + Quote(out) + " --quiet");
+      Coverwalk("sweep " + ShellQuote(file) + " --out " + ShellQuote(out) + " --quiet");
   ASSERT_EQ(again.exit_code, 0) << Describe(again);
   EXPECT_EQ(CountOccurrences(ReadAll(cells / first_done / "log.txt"),
                              "# coverwalk sweep: attempt"),
@@ -746,14 +714,14 @@ TEST(SweepWithPlan, ResumesAfterSigkillRunningEachCellOnceAndShardsMerge) {
   const std::string sharded = dir.File("sharded");
   for (const char* shard : {"0/2", "1/2"}) {
     const RunResult run =
-        Coverwalk("sweep " + Quote(file) + " --out " + Quote(sharded) +
+        Coverwalk("sweep " + ShellQuote(file) + " --out " + ShellQuote(sharded) +
                   " --shard " + shard + " --quiet");
     ASSERT_EQ(run.exit_code, 0) << Describe(run);
     EXPECT_TRUE(Contains(run.out, "--merge")) << Describe(run);
   }
   EXPECT_FALSE(fs::exists(fs::path(sharded) / "results.csv"));
-  const RunResult merge = Coverwalk("sweep " + Quote(file) + " --out " +
-                                    Quote(sharded) + " --merge");
+  const RunResult merge = Coverwalk("sweep " + ShellQuote(file) + " --out " +
+                                    ShellQuote(sharded) + " --merge");
   ASSERT_EQ(merge.exit_code, 0) << Describe(merge);
   const std::vector<std::string> single =
       Figures(fs::path(out) / "results.csv");
