@@ -45,6 +45,9 @@ struct Node {
   int32_t branched_col = -1;
   bool branched_up = false;
   double branched_fraction = 0.0;  // distance moved (f or 1 - f)
+  // The parent's final LP basis (Clp), restored when the node is taken
+  // from the open list (a dive child starts from the parent's anyway).
+  std::shared_ptr<const LpWarmStart> warm;
 };
 
 struct NodeOrder {
@@ -316,10 +319,12 @@ class BranchAndCut::Impl {
   void ReducedCostFixing();
   // Branching column at an LP point of bound `bound` (reliability
   // branching: strong branching on unreliable candidates).
-  int32_t SelectBranchColumn(std::span<const double> x, double bound);
+  int32_t SelectBranchColumn(std::span<const double> x, double bound,
+                             const LpWarmStart& base);
   // The bound of the LP with column `col` restricted to [lo, hi] (+inf if
   // infeasible, NaN if the LP failed); restores the bounds.
-  double ProbeBound(int32_t col, double lo, double hi);
+  // Each probe starts from `base` (the node's basis) when it is not empty.
+  double ProbeBound(int32_t col, double lo, double hi, const LpWarmStart& base);
   void UpdatePseudocost(const Node& node, double bound);
   double GlobalBound() const;
   void Log(bool force, const char* event);
@@ -712,10 +717,12 @@ void BranchAndCut::Impl::AgeCuts(const LpResult& lp) {
   result_.cuts_removed += static_cast<int64_t>(remove.size());
 }
 
-double BranchAndCut::Impl::ProbeBound(int32_t col, double lo, double hi) {
+double BranchAndCut::Impl::ProbeBound(int32_t col, double lo, double hi,
+                                      const LpWarmStart& base) {
   const double old_lo = cur_lo_[col], old_hi = cur_hi_[col];
   const double new_lo = std::max(lo, old_lo), new_hi = std::min(hi, old_hi);
   if (new_lo > new_hi) return kInf;  // the child's bounds are empty
+  if (!base.empty()) backend_->RestoreWarmStart(base);
   backend_->SetColumnBounds(col, new_lo, new_hi);
   const LpResult lp = backend_->Solve();
   backend_->SetColumnBounds(col, old_lo, old_hi);
@@ -733,7 +740,8 @@ double BranchAndCut::Impl::ProbeBound(int32_t col, double lo, double hi) {
 }
 
 int32_t BranchAndCut::Impl::SelectBranchColumn(std::span<const double> x,
-                                               double bound) {
+                                               double bound,
+                                               const LpWarmStart& base) {
   struct Candidate {
     int32_t col;
     double f;
@@ -791,8 +799,8 @@ int32_t BranchAndCut::Impl::SelectBranchColumn(std::span<const double> x,
     if (SecondsSince(start_) >= options_.time_limit_seconds) break;
     Candidate& c = candidates[unreliable[p]];
     const double v = x[c.col];
-    const double down = ProbeBound(c.col, -kInf, std::floor(v));
-    const double up = ProbeBound(c.col, std::ceil(v), kInf);
+    const double down = ProbeBound(c.col, -kInf, std::floor(v), base);
+    const double up = ProbeBound(c.col, std::ceil(v), kInf, base);
     if (std::isnan(down) || std::isnan(up)) continue;
     const double gain_down = std::isfinite(down) ? std::max(0.0, down - bound)
                                                  : big;
@@ -1035,7 +1043,10 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
   }
   node->bound = bound;
 
-  const int32_t col = SelectBranchColumn(lp.x, bound);
+  // Saved before strong branching moves the basis.
+  const auto warm = std::make_shared<const LpWarmStart>(backend_->SaveWarmStart());
+  const int32_t col = SelectBranchColumn(lp.x, bound, *warm);
+  if (!warm->empty()) backend_->RestoreWarmStart(*warm);
   CW_CHECK(col >= 0, "BranchAndCut: fractional point without a branch column");
   const double v = lp.x[col];
   const double f = v - std::floor(v);
@@ -1080,6 +1091,7 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
   const bool prefer_up = f >= 0.5 || !implied_by_up_[col].empty();
   Node* preferred = make_child(prefer_up);
   Node* other = make_child(!prefer_up);
+  if (!warm->empty()) other->warm = warm;
   children->push_back(preferred);
   children->push_back(other);
   return NodeOutcome::kBranched;
@@ -1118,6 +1130,12 @@ BranchAndCutResult BranchAndCut::Impl::Solve() {
     if (node == nullptr) {
       node = open_.top();
       open_.pop();
+      // A jump in the tree: start from the parent's basis when the LP still
+      // has the rows it had then (cuts may have come and gone).
+      if (node->warm != nullptr) {
+        if (backend_->RestoreWarmStart(*node->warm)) ++result_.warm_starts;
+        node->warm.reset();
+      }
     }
     if (PrunedByBound(node->bound)) {
       current_bound_ = kInf;

@@ -22,8 +22,11 @@
 // average pseudocost); ties by lowest column.
 //
 // Per node: apply the node's column bounds (as changes against the
-// backend's current bounds, so Clp re-solves by dual simplex from the last
-// basis), solve, and run the cut loop:
+// backend's current bounds, so Clp re-solves by dual simplex), solve, and
+// run the cut loop. A dive child starts from its parent's final basis; a
+// node taken from the open list has its parent's basis restored
+// (LpBackend::RestoreWarmStart) when the LP has the same rows as then.
+// The cut loop:
 //   1. LP infeasible -> prune; bound >= incumbent - gap tolerance -> prune;
 //   2. x integral (|x - round x| <= integrality_tolerance on every integer
 //      column): callbacks->CheckIntegral either accepts it (with a feasible
@@ -173,6 +176,7 @@ struct BranchAndCutResult {
   int64_t lp_iterations = 0;
   int64_t lp_failures = 0;
   int64_t strong_branching_lps = 0;  // included in lp_solves
+  int64_t warm_starts = 0;  // nodes started from their parent's LP basis
   int64_t cut_rounds = 0;
   int64_t cuts_added = 0;     // separated (new pool entries)
   int64_t cuts_from_pool = 0;  // re-added from the pool

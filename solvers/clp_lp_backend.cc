@@ -106,31 +106,47 @@ void ClpLpBackend::DoRemoveRows(std::span<const int32_t> rows) {
 void ClpLpBackend::DoSetColumnBounds(std::span<const int32_t> cols) {
   const LpModel& lp = model();
   for (int32_t j : cols) {
-    const double lo = lp.col_lo(j), hi = lp.col_hi(j);
-    clp_->setColumnBounds(j, ToClp(lo), ToClp(hi));
-    // Keep a non-basic column's status consistent with its new bounds (a
-    // column cannot sit at an infinite bound).
-    const ClpSimplex::Status status = clp_->getColumnStatus(j);
-    if (status == ClpSimplex::basic || status == ClpSimplex::superBasic) {
-      continue;
-    }
-    const bool lo_finite = std::isfinite(lo), hi_finite = std::isfinite(hi);
-    ClpSimplex::Status fixed = status;
-    if (lo == hi) {
-      fixed = ClpSimplex::isFixed;
-    } else if (status == ClpSimplex::atUpperBound && !hi_finite) {
-      fixed = lo_finite ? ClpSimplex::atLowerBound : ClpSimplex::isFree;
-    } else if ((status == ClpSimplex::atLowerBound ||
-                status == ClpSimplex::isFixed) &&
-               !lo_finite) {
-      fixed = hi_finite ? ClpSimplex::atUpperBound : ClpSimplex::isFree;
-    } else if (status == ClpSimplex::isFixed) {
-      fixed = ClpSimplex::atLowerBound;
-    } else if (status == ClpSimplex::isFree && (lo_finite || hi_finite)) {
-      fixed = lo_finite ? ClpSimplex::atLowerBound : ClpSimplex::atUpperBound;
-    }
-    clp_->setColumnStatus(j, fixed);
+    clp_->setColumnBounds(j, ToClp(lp.col_lo(j)), ToClp(lp.col_hi(j)));
+    FitColumnStatus(j);
   }
+}
+
+LpWarmStart ClpLpBackend::DoSaveWarmStart() const {
+  LpWarmStart start;
+  if (!has_basis_ || clp_->statusArray() == nullptr) return start;
+  const size_t size =
+      static_cast<size_t>(clp_->numberColumns() + clp_->numberRows());
+  start.data.assign(clp_->statusArray(), clp_->statusArray() + size);
+  return start;
+}
+
+void ClpLpBackend::DoRestoreWarmStart(const LpWarmStart& start) {
+  clp_->copyinStatus(start.data.data());
+  for (int32_t j = 0; j < model().num_cols(); ++j) FitColumnStatus(j);
+  has_basis_ = true;  // the next Solve() is a dual simplex from this basis
+}
+
+void ClpLpBackend::FitColumnStatus(int32_t j) {
+  const LpModel& lp = model();
+  const double lo = lp.col_lo(j), hi = lp.col_hi(j);
+  const ClpSimplex::Status status = clp_->getColumnStatus(j);
+  if (status == ClpSimplex::basic || status == ClpSimplex::superBasic) return;
+  const bool lo_finite = std::isfinite(lo), hi_finite = std::isfinite(hi);
+  ClpSimplex::Status fixed = status;
+  if (lo == hi) {
+    fixed = ClpSimplex::isFixed;
+  } else if (status == ClpSimplex::atUpperBound && !hi_finite) {
+    fixed = lo_finite ? ClpSimplex::atLowerBound : ClpSimplex::isFree;
+  } else if ((status == ClpSimplex::atLowerBound ||
+              status == ClpSimplex::isFixed) &&
+             !lo_finite) {
+    fixed = hi_finite ? ClpSimplex::atUpperBound : ClpSimplex::isFree;
+  } else if (status == ClpSimplex::isFixed) {
+    fixed = ClpSimplex::atLowerBound;
+  } else if (status == ClpSimplex::isFree && (lo_finite || hi_finite)) {
+    fixed = lo_finite ? ClpSimplex::atLowerBound : ClpSimplex::atUpperBound;
+  }
+  clp_->setColumnStatus(j, fixed);
 }
 
 LpResult ClpLpBackend::DoSolve() {

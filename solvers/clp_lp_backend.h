@@ -32,8 +32,14 @@ class ClpLpBackend final : public LpBackend {
   void DoRemoveRows(std::span<const int32_t> rows) override;
   void DoSetColumnBounds(std::span<const int32_t> cols) override;
   LpResult DoSolve() override;
+  LpWarmStart DoSaveWarmStart() const override;
+  void DoRestoreWarmStart(const LpWarmStart& start) override;
 
  private:
+  // Makes non-basic column j's status consistent with its bounds (a column
+  // cannot sit at an infinite bound).
+  void FitColumnStatus(int32_t j);
+
   std::unique_ptr<ClpSimplex> clp_;
   bool has_basis_ = false;  // a Solve() ran since the last Load
 };

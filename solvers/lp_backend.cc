@@ -261,6 +261,27 @@ LpResult LpBackend::Solve() {
   return result;
 }
 
+LpWarmStart LpBackend::SaveWarmStart() const {
+  if (!loaded_) return {};
+  LpWarmStart start = DoSaveWarmStart();
+  if (!start.empty()) {
+    start.kind = kind_;
+    start.num_cols = model_.num_cols();
+    start.num_rows = model_.num_rows();
+  }
+  return start;
+}
+
+bool LpBackend::RestoreWarmStart(const LpWarmStart& start) {
+  if (!loaded_ || start.empty() || start.kind != kind_ ||
+      start.num_cols != model_.num_cols() ||
+      start.num_rows != model_.num_rows()) {
+    return false;
+  }
+  Guarded([&] { DoRestoreWarmStart(start); });
+  return true;
+}
+
 std::unique_ptr<LpBackend> MakeLpBackend(LpBackendKind kind,
                                          const LpBackendOptions& options) {
   switch (kind) {

@@ -51,7 +51,9 @@
 // from the previous basis (added rows enter with their slack basic, so the
 // old basis stays dual feasible and dual simplex only repairs the primal
 // side). Ipopt optionally starts from the previous primal-dual point
-// (`ipopt_warm_start`, off by default: measured no faster).
+// (`ipopt_warm_start`, on by default). SaveWarmStart / RestoreWarmStart keep
+// and reinstate Clp's basis, so that a branch-and-bound node taken from the
+// open list restarts from its parent's basis instead of the last node's.
 //
 // Errors
 // ------
@@ -167,6 +169,18 @@ struct LpResult {
   std::string FullReport() const;
 };
 
+// A backend's restart point for a later Solve() of an LP of the same size:
+// Clp's basis (one status byte per column, then per row). Opaque to callers;
+// empty for backends that keep none (Ipopt restarts from its last point on
+// its own, see ipopt_warm_start).
+struct LpWarmStart {
+  LpBackendKind kind = LpBackendKind::kClp;
+  int32_t num_cols = 0;
+  int32_t num_rows = 0;
+  std::vector<uint8_t> data;
+  bool empty() const { return data.empty(); }
+};
+
 // Cumulative counters over the backend's life (Load does not reset them).
 struct LpBackendStats {
   int64_t loads = 0;
@@ -205,6 +219,14 @@ class LpBackend {
   // Solves the loaded LP. Throws InputError if nothing is loaded.
   LpResult Solve();
 
+  // The current restart point (empty before the first Solve() or for a
+  // backend without one).
+  LpWarmStart SaveWarmStart() const;
+  // Makes the next Solve() start from `start` (e.g. a branch-and-bound
+  // node's parent basis). Returns false and changes nothing when `start` is
+  // empty, from another kind of backend, or of another LP size.
+  bool RestoreWarmStart(const LpWarmStart& start);
+
   // Options apply from the next Solve(); throws InputError if invalid.
   void SetOptions(const LpBackendOptions& options);
   const LpBackendOptions& options() const { return options_; }
@@ -234,6 +256,10 @@ class LpBackend {
   virtual void DoSetColumnBounds(std::span<const int32_t> cols) = 0;
   // Fills everything but `backend` and `seconds`; vectors sized n, m, m, n.
   virtual LpResult DoSolve() = 0;
+  // Defaults: no restart point.
+  virtual LpWarmStart DoSaveWarmStart() const { return {}; }
+  // `start` matches kind and size.
+  virtual void DoRestoreWarmStart(const LpWarmStart& start) { (void)start; }
 
  private:
   template <typename F>

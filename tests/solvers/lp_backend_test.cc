@@ -324,6 +324,60 @@ std::pair<double, double> BoundsCuttingOff(const LpModel& lp, int32_t j,
   return {std::min(hi, std::ceil(xj + 0.5)), hi};
 }
 
+// Clp's basis saved at an optimum and restored after the LP was moved away
+// and back restarts at that optimum: the re-solve takes no pivots and gives
+// the same objective. Ipopt keeps no basis: nothing to save or restore.
+TEST_P(LpBackendTest, RestoredWarmStartRestartsAtTheSavedOptimum) {
+  int checked = 0;
+  for (const LpExample& e : LpCatalogue()) {
+    if (e.status != LpStatus::kOptimal) continue;
+    SCOPED_TRACE(e.name);
+    std::unique_ptr<LpBackend> backend = Make();
+    backend->Load(e.model);
+    EXPECT_TRUE(backend->SaveWarmStart().empty());  // nothing solved yet
+    const LpResult first = backend->Solve();
+    ASSERT_TRUE(first.optimal()) << first.FullReport();
+    const LpWarmStart saved = backend->SaveWarmStart();
+    if (kind() == LpBackendKind::kIpopt) {
+      EXPECT_TRUE(saved.empty());
+      EXPECT_FALSE(backend->RestoreWarmStart(saved));
+      continue;
+    }
+    ASSERT_FALSE(saved.empty());
+    EXPECT_EQ(saved.num_cols, e.model.num_cols());
+    EXPECT_EQ(saved.num_rows, e.model.num_rows());
+    // Move away: cut off x_0, solve, put the bound back.
+    const auto [lo, hi] = BoundsCuttingOff(e.model, 0, first.x[0]);
+    backend->SetColumnBounds(0, lo, hi);
+    backend->Solve();
+    backend->SetColumnBounds(0, e.model.col_lo(0), e.model.col_hi(0));
+    ASSERT_TRUE(backend->RestoreWarmStart(saved));
+    const LpResult again = backend->Solve();
+    ASSERT_TRUE(again.optimal()) << again.FullReport();
+    EXPECT_EQ(again.iterations, 0);
+    EXPECT_NEAR(again.objective, first.objective,
+                1e-9 * std::max(1.0, std::abs(first.objective)));
+    ++checked;
+  }
+  if (kind() == LpBackendKind::kClp) {
+    EXPECT_GE(checked, 5);
+  }
+}
+
+TEST_P(LpBackendTest, WarmStartOfAnotherSizeIsRefusedAndChangesNothing) {
+  const LpExample e = LpCatalogue().front();
+  std::unique_ptr<LpBackend> backend = Make();
+  backend->Load(e.model);
+  backend->Solve();
+  LpWarmStart other = backend->SaveWarmStart();
+  other.num_rows += 1;
+  other.data.push_back(0);
+  EXPECT_FALSE(backend->RestoreWarmStart(other));
+  EXPECT_FALSE(backend->RestoreWarmStart(LpWarmStart{}));
+  EXPECT_TRUE(backend->Solve().optimal());
+}
+
+
 TEST_P(LpBackendTest, SetColumnBoundsThenResolveEqualsFreshSolve) {
   for (const LpBackendOptions& options : Variants()) {
     for (const LpExample& e : LpCatalogue()) {
