@@ -272,7 +272,8 @@ CellOutcome InspectCell(const std::string& dir) {
 // Runs one cell's plan; returns its exit status text ("" when it
 // succeeded) and writes error.txt when it did not.
 std::string RunCell(const std::string& binary, const SweepSpec& spec,
-                    const SweepCell& cell, const std::string& dir) {
+                    const SweepCell& cell, const std::string& dir,
+                    int threads) {
   EnsureDirectory(dir);
   const std::string log = (fs::path(dir) / "log.txt").string();
   const std::string error_file = (fs::path(dir) / "error.txt").string();
@@ -280,7 +281,7 @@ std::string RunCell(const std::string& binary, const SweepSpec& spec,
   fs::remove(error_file, ec);
 
   std::vector<std::string> argv_text = {binary};
-  for (std::string& a : PlanArguments(spec, cell, dir)) {
+  for (std::string& a : PlanArguments(spec, cell, dir, threads)) {
     argv_text.push_back(std::move(a));
   }
   {
@@ -659,7 +660,8 @@ void ValidateSweepCells(const SweepSpec& spec,
 
 std::vector<std::string> PlanArguments(const SweepSpec& spec,
                                        const SweepCell& cell,
-                                       const std::string& cell_dir) {
+                                       const std::string& cell_dir,
+                                       int threads) {
   std::vector<std::string> args = {"plan", spec.config_path, "--out", cell_dir};
   for (const auto& [key, value] : cell.assignment) {
     if (key == "seed") {
@@ -671,6 +673,15 @@ std::vector<std::string> PlanArguments(const SweepSpec& spec,
     }
   }
   args.insert(args.end(), spec.plan_args.begin(), spec.plan_args.end());
+  const bool threads_given =
+      std::any_of(spec.plan_args.begin(), spec.plan_args.end(),
+                  [](const std::string& a) {
+                    return a.substr(0, a.find('=')) == "--threads";
+                  });
+  if (threads > 0 && !threads_given) {
+    args.push_back("--threads");
+    args.push_back(std::to_string(threads));
+  }
   return args;
 }
 
@@ -745,6 +756,13 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
   std::atomic<size_t> failed{0};
   std::mutex mutex;  // err, first_exception
   std::exception_ptr first_exception;
+  // Cells in parallel share the cores (plan's results do not depend on its
+  // thread count, only its times).
+  const int cell_threads =
+      args.jobs > 1
+          ? std::max(1, static_cast<int>(std::thread::hardware_concurrency()) /
+                            args.jobs)
+          : 0;
   auto worker = [&] {
     while (true) {
       const size_t k = next++;
@@ -753,7 +771,7 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
       const auto start = std::chrono::steady_clock::now();
       std::string what;
       try {
-        what = RunCell(binary, spec, c, CellDir(args.out, c));
+        what = RunCell(binary, spec, c, CellDir(args.out, c), cell_threads);
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!first_exception) first_exception = std::current_exception();

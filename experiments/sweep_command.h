@@ -103,10 +103,14 @@ std::vector<SweepCell> SweepCells(const SweepSpec& spec);
 void ValidateSweepCells(const SweepSpec& spec,
                         const std::vector<SweepCell>& cells);
 
-// The arguments after the binary for one cell's plan run.
+// The arguments after the binary for one cell's plan run. `threads` > 0
+// appends `--threads N` unless plan_args already set it (sweep --jobs J
+// gives each cell max(1, cores / J) threads so that cells in parallel do
+// not oversubscribe the machine; the results do not depend on it).
 std::vector<std::string> PlanArguments(const SweepSpec& spec,
                                        const SweepCell& cell,
-                                       const std::string& cell_dir);
+                                       const std::string& cell_dir,
+                                       int threads = 0);
 
 struct SweepArgs {
   std::string sweep_file;

@@ -7,7 +7,9 @@
 #include <cstdio>
 #include <functional>
 #include <iostream>
+#include <filesystem>
 #include <map>
+#include <set>
 #include <memory>
 #include <sstream>
 
@@ -297,8 +299,18 @@ int RunTable(const TableArgs& args, std::ostream& out) {
   }
   std::vector<PlanSummary> runs;
   runs.reserve(args.runs.size());
-  for (const std::string& path : args.runs)
+  // A run named twice (as its folder and its summary.json, or by a glob
+  // that overlaps) counts once.
+  std::set<std::string> seen;
+  for (const std::string& path : args.runs) {
+    std::error_code ec;
+    std::filesystem::path file(path);
+    if (std::filesystem::is_directory(file, ec)) file /= "summary.json";
+    const std::filesystem::path canonical =
+        std::filesystem::weakly_canonical(file, ec);
+    if (!ec && !seen.insert(canonical.string()).second) continue;
     runs.push_back(ReadPlanSummary(path));
+  }
   const std::string text = FormatPlanTable(runs, format);
   if (args.out.empty()) {
     out << text;

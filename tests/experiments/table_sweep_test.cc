@@ -365,6 +365,17 @@ TEST(Table, MarkdownPutsThePaperBesideOurs) {
   EXPECT_TRUE(Contains(md, "| Exact gap | 0.00% | - | - | 0.00% |\n")) << md;
 }
 
+TEST(TableCli, ARunNamedTwiceCountsOnce) {
+  TempDir dir;
+  FakeRun r;
+  dir.Write("a/summary.json", SummaryJson(r));
+  const RunResult md =
+      Coverwalk("table " + ShellQuote(dir.File("a")) + " " +
+                ShellQuote(dir.File("a/summary.json")));
+  ASSERT_EQ(md.exit_code, 0) << Describe(md);
+  EXPECT_TRUE(Contains(md.out, "(ours, 1 run)")) << md.out;
+}
+
 TEST(TableCli, WritesCsvToAFileAndMarkdownToStdout) {
   TempDir dir;
   FakeRun r;
@@ -417,6 +428,12 @@ TEST(Sweep, CellsAreTheProductWithTheLastKeyFastest) {
             (std::vector<std::string>{"plan", spec.config_path, "--out", "D",
                                       "--seed", "1", "--set", "planner.k=10",
                                       "--no-figures", "--quiet"}));
+  // Cells run in parallel get a share of the cores, unless plan_args says.
+  EXPECT_EQ(PlanArguments(spec, cells[1], "D", 3).back(), "3");
+  SweepSpec with_threads = spec;
+  with_threads.plan_args.push_back("--threads=2");
+  EXPECT_EQ(PlanArguments(with_threads, cells[1], "D", 3).back(),
+            "--threads=2");
   const RunResult run = Coverwalk("sweep " + ShellQuote(file) + " --list");
   ASSERT_EQ(run.exit_code, 0) << Describe(run);
   EXPECT_EQ(run.out,
