@@ -285,6 +285,19 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
       config.start ? *config.start : problem.DefaultStart();
   CheckStart(problem, q0, config.start.has_value());
   const double scene_seconds = SecondsSince(start);
+  {
+    // Units: coverwalk works in metres; a mesh in millimetres (common for
+    // CAD exports) shows up as a structure hundreds of metres across.
+    const Aabb box = problem.scene().Bounds();
+    const double extent = (box.max - box.min).maxCoeff();
+    if (extent > 500.0) {
+      err << "plan: warning: the scene is " << Num(extent, 4)
+          << " m across; coverwalk works in metres: if the mesh is in "
+             "millimetres, set the part's scale (e.g. --set "
+             "structure.parts[0].scale=0.001 in a config)\n"
+          << std::flush;
+    }
+  }
   err << "plan: scene: " << problem.structure().size() << " structure nodes on "
       << triangles << " inspected triangles, start " << Position(q0.position)
       << " (" << Num(scene_seconds, 3) << " s)\n"

@@ -29,11 +29,6 @@ using coverwalk::test::TempDir;
 
 namespace fs = std::filesystem;
 
-
-
-
-
-
 // The integer after "<label>:" on the first line that holds it.
 std::optional<long> Count(const std::string& text, const std::string& label) {
   std::istringstream lines(text);
@@ -61,7 +56,6 @@ std::string Value(const std::string& text, const std::string& label) {
   }
   return "";
 }
-
 
 // An ASCII STL tetrahedron: 4 triangles, closed, corners repeated per
 // triangle as STL does.

@@ -30,12 +30,6 @@ using coverwalk::test::TempDir;
 
 namespace fs = std::filesystem;
 
-
-
-
-
-
-
 // `coverwalk plan <input> --out <dir> --no-figures --quiet <extra>`.
 RunResult Plan(const std::string& input, const fs::path& dir,
                const std::string& extra = "") {
@@ -389,6 +383,32 @@ TEST(PlanCli, StartInCollisionExitsTwoNamingTheStart) {
   EXPECT_TRUE(Contains(run.err, "start.position")) << run.err;
   EXPECT_TRUE(Contains(run.err, "in collision")) << run.err;
   EXPECT_FALSE(fs::exists(dir / "summary.json"));
+}
+
+}  // namespace
+
+namespace {
+
+TEST(PlanCli, SceneHundredsOfMetresAcrossWarnsAboutUnits) {
+  TempDir dir;
+  // A 600 m cube (a 1 m mesh scaled as a millimetre mesh read as metres
+  // would be), vertices as nodes, budgets small: the run itself is quick.
+  const std::string config = dir.Write(
+      "big.yaml",
+      "structure:\n  spacing: 0\n  parts:\n    - mesh: " +
+          std::string(COVERWALK_SOURCE_DIR) +
+          "/tests/data/cube_ascii.stl\n      scale: 600\n"
+          "planner: {max_samples: 200, view_tries: 0, time_limit: 5}\n");
+  const RunResult run = Plan(ShellQuote(config), dir.path() / "out");
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "warning: the scene is 600 m across"))
+      << run.err;
+  EXPECT_TRUE(Contains(run.err, "scale")) << run.err;
+  // A paper-sized structure gives no such warning.
+  const RunResult cubes =
+      Plan(SourcePath("configs/cubes.yaml"), dir.path() / "cubes");
+  ASSERT_EQ(cubes.exit_code, 0) << Describe(cubes);
+  EXPECT_FALSE(Contains(cubes.err, "warning: the scene")) << cubes.err;
 }
 
 }  // namespace

@@ -31,11 +31,6 @@ using coverwalk::test::TempDir;
 
 namespace fs = std::filesystem;
 
-
-
-
-
-
 // The binary says so (exit 1) when it finds no Python with matplotlib.
 #define SKIP_WITHOUT_MATPLOTLIB(run)                                     \
   if ((run).exit_code == 1 && Contains((run).err, "is not installed")) { \

@@ -36,11 +36,6 @@ constexpr int kExitVerificationFailed = 3;
 
 constexpr char kWalkHeader[] = "step,arc,x,y,z,yaw_deg,pitch_deg,length_m";
 
-
-
-
-
-
 std::vector<std::string> Lines(const std::string& text) {
   std::vector<std::string> lines;
   std::istringstream in(text);

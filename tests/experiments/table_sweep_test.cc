@@ -44,11 +44,6 @@ namespace fs = std::filesystem;
 
 // ----------------------------------------------------------------- helpers
 
-
-
-
-
-
 std::string Source(const std::string& relative) {
   return std::string(COVERWALK_SOURCE_DIR) + "/" + relative;
 }
