@@ -14,6 +14,7 @@ add_library(coverwalk_solvers
   postman_model.cc
   postman_presolve.cc
   cbc_reference.cc
+  shortest_paths.cc
   walk.cc
   branch_and_cut.cc
   connectivity_separator.cc

@@ -11,6 +11,7 @@
 
 #include "core/check.h"
 #include "core/errors.h"
+#include "solvers/shortest_paths.h"
 
 namespace coverwalk {
 namespace {
@@ -22,109 +23,7 @@ constexpr double kMaxX = 1e6;
 
 size_t Index(int32_t i) { return static_cast<size_t>(i); }
 
-// Arcs of every node in CSR form, each node's arcs in ascending id: by tail
-// (forward) or by head (backward).
-struct Adjacency {
-  std::vector<int32_t> offsets;  // size num_nodes + 1
-  std::vector<int32_t> arcs;
-
-  Adjacency(const CoverageGraph& graph, bool forward)
-      : offsets(Index(graph.num_nodes()) + 1, 0),
-        arcs(Index(graph.num_arcs())) {
-    for (const GraphArc& arc : graph.arcs) {
-      ++offsets[Index(forward ? arc.tail : arc.head) + 1];
-    }
-    for (size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
-    std::vector<int32_t> next(offsets.begin(), offsets.end() - 1);
-    for (int32_t a = 0; a < graph.num_arcs(); ++a) {
-      const GraphArc& arc = graph.arcs[Index(a)];
-      arcs[Index(next[Index(forward ? arc.tail : arc.head)]++)] = a;
-    }
-  }
-  int32_t begin(int32_t node) const { return offsets[Index(node)]; }
-  int32_t end(int32_t node) const { return offsets[Index(node) + 1]; }
-};
-
-// Dijkstra (binary heap, lazy deletion, ties by node id) with arrays reused
-// across runs: only the nodes touched by the last run are reset. Forward:
-// distances from the source along arcs; backward: distances to the source
-// against them (pred_arc is then the first arc of the path to the source).
-class ShortestPaths {
- public:
-  ShortestPaths(const CoverageGraph& graph, bool forward)
-      : graph_(graph),
-        forward_(forward),
-        adjacency_(graph, forward),
-        dist_(Index(graph.num_nodes()), kInf),
-        pred_arc_(Index(graph.num_nodes()), -1),
-        done_(Index(graph.num_nodes()), 0) {}
-
-  // Settles every node within `radius` (m) of `source` (all reachable nodes
-  // for kInf); nodes beyond it may keep tentative or infinite distances.
-  void Run(int32_t source, double radius) {
-    for (const int32_t v : touched_) {
-      dist_[Index(v)] = kInf;
-      pred_arc_[Index(v)] = -1;
-      done_[Index(v)] = 0;
-    }
-    touched_.clear();
-    source_ = source;
-    using Entry = std::pair<double, int32_t>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
-    dist_[Index(source)] = 0.0;
-    touched_.push_back(source);
-    heap.emplace(0.0, source);
-    while (!heap.empty()) {
-      const auto [d, v] = heap.top();
-      if (d > radius) break;
-      heap.pop();
-      if (done_[Index(v)]) continue;
-      done_[Index(v)] = 1;
-      for (int32_t i = adjacency_.begin(v); i < adjacency_.end(v); ++i) {
-        const int32_t a = adjacency_.arcs[Index(i)];
-        const GraphArc& arc = graph_.arcs[Index(a)];
-        const int32_t w = forward_ ? arc.head : arc.tail;
-        const double nd = d + arc.cost;
-        if (nd < dist_[Index(w)]) {
-          if (dist_[Index(w)] == kInf) touched_.push_back(w);
-          dist_[Index(w)] = nd;
-          pred_arc_[Index(w)] = a;
-          heap.emplace(nd, w);
-        }
-      }
-    }
-  }
-
-  // Settled distance, or kInf when `node` was not settled.
-  double Distance(int32_t node) const {
-    return done_[Index(node)] ? dist_[Index(node)] : kInf;
-  }
-
-  // Forward: the arcs from the source to `node` in travel order. Backward:
-  // the arcs from `node` to the source in travel order. `node` settled.
-  std::vector<int32_t> Path(int32_t node) const {
-    std::vector<int32_t> path;
-    for (int32_t v = node; v != source_;) {
-      const int32_t a = pred_arc_[Index(v)];
-      CW_CHECK(a >= 0, "shortest path to an unreached node");
-      path.push_back(a);
-      const GraphArc& arc = graph_.arcs[Index(a)];
-      v = forward_ ? arc.tail : arc.head;
-    }
-    if (forward_) std::reverse(path.begin(), path.end());
-    return path;
-  }
-
- private:
-  const CoverageGraph& graph_;
-  bool forward_;
-  Adjacency adjacency_;
-  std::vector<double> dist_;
-  std::vector<int32_t> pred_arc_;
-  std::vector<char> done_;
-  std::vector<int32_t> touched_;
-  int32_t source_ = -1;
-};
+using internal::ShortestPaths;
 
 void CheckGraph(const CoverageGraph& graph, const std::string& where) {
   if (graph.depot < 0 || graph.depot >= graph.num_nodes()) {

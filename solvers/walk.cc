@@ -2,46 +2,21 @@
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <limits>
 #include <numeric>
-#include <queue>
 #include <sstream>
 #include <utility>
 
 #include "core/check.h"
 #include "core/errors.h"
+#include "solvers/shortest_paths.h"
 
 namespace coverwalk {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Out-arcs of every node in CSR form, each node's arcs in ascending id.
-struct OutArcs {
-  std::vector<int32_t> offsets;  // size num_nodes + 1
-  std::vector<int32_t> arcs;
-
-  explicit OutArcs(const CoverageGraph& graph)
-      : offsets(static_cast<size_t>(graph.num_nodes()) + 1, 0),
-        arcs(static_cast<size_t>(graph.num_arcs())) {
-    for (const GraphArc& arc : graph.arcs) {
-      CW_CHECK(arc.tail >= 0 && arc.tail < graph.num_nodes(),
-               "arc tail out of range");
-      ++offsets[static_cast<size_t>(arc.tail) + 1];
-    }
-    for (size_t i = 1; i < offsets.size(); ++i) offsets[i] += offsets[i - 1];
-    std::vector<int32_t> next(offsets.begin(), offsets.end() - 1);
-    for (int32_t a = 0; a < graph.num_arcs(); ++a) {
-      arcs[static_cast<size_t>(next[static_cast<size_t>(graph.arcs[a].tail)]++)] =
-          a;
-    }
-  }
-  int32_t begin(int32_t node) const { return offsets[static_cast<size_t>(node)]; }
-  int32_t end(int32_t node) const {
-    return offsets[static_cast<size_t>(node) + 1];
-  }
-};
+using OutArcs = internal::ArcAdjacency;
 
 void CheckArcId(const CoverageGraph& graph, int32_t arc,
                 const std::string& where) {
@@ -120,53 +95,6 @@ void CheckCosts(const CoverageGraph& graph) {
   }
 }
 
-// Single-source Dijkstra with a binary heap (lazy deletion).
-struct ShortestPathTree {
-  std::vector<double> dist;
-  std::vector<int32_t> pred_arc;  // -1 at the source and unreached nodes
-
-  // Arcs from the source to `node` (reached), in travel order.
-  std::vector<int32_t> PathTo(const CoverageGraph& graph, int32_t node) const {
-    std::vector<int32_t> path;
-    for (int32_t v = node; pred_arc[static_cast<size_t>(v)] >= 0;) {
-      const int32_t a = pred_arc[static_cast<size_t>(v)];
-      path.push_back(a);
-      v = graph.arcs[static_cast<size_t>(a)].tail;
-    }
-    std::reverse(path.begin(), path.end());
-    return path;
-  }
-};
-
-ShortestPathTree Dijkstra(const CoverageGraph& graph, const OutArcs& out,
-                          int32_t source) {
-  const size_t n = static_cast<size_t>(graph.num_nodes());
-  ShortestPathTree tree{std::vector<double>(n, kInf),
-                        std::vector<int32_t>(n, -1)};
-  std::vector<char> done(n, 0);
-  using Entry = std::pair<double, int32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> heap;
-  tree.dist[static_cast<size_t>(source)] = 0.0;
-  heap.emplace(0.0, source);
-  while (!heap.empty()) {
-    const auto [d, v] = heap.top();
-    heap.pop();
-    if (done[static_cast<size_t>(v)]) continue;
-    done[static_cast<size_t>(v)] = 1;
-    for (int32_t i = out.begin(v); i < out.end(v); ++i) {
-      const int32_t a = out.arcs[static_cast<size_t>(i)];
-      const GraphArc& arc = graph.arcs[static_cast<size_t>(a)];
-      const double nd = d + arc.cost;
-      if (nd < tree.dist[static_cast<size_t>(arc.head)]) {
-        tree.dist[static_cast<size_t>(arc.head)] = nd;
-        tree.pred_arc[static_cast<size_t>(arc.head)] = a;
-        heap.emplace(nd, arc.head);
-      }
-    }
-  }
-  return tree;
-}
-
 void CheckClosedSubtour(const CoverageGraph& graph,
                         const std::vector<int32_t>& arcs, size_t index) {
   const std::string where = "subtour " + std::to_string(index);
@@ -239,7 +167,7 @@ void CheckBalanced(const CoverageGraph& graph,
 std::vector<std::vector<int32_t>> SplitSubtours(
     const CoverageGraph& graph, const std::vector<int32_t>& use) {
   CheckBalanced(graph, use);
-  const OutArcs out(graph);
+  const OutArcs out(graph, /*forward=*/true);
   std::vector<int32_t> remaining = use;
   std::vector<int32_t> cursor = InitialCursor(out, graph.num_nodes());
   std::vector<std::vector<int32_t>> subtours;
@@ -267,7 +195,7 @@ Walk ExtractWalk(const CoverageGraph& graph, const std::vector<int32_t>& use) {
     throw InputError("depot " + std::to_string(graph.depot) +
                      " is not a graph node");
   }
-  const OutArcs out(graph);
+  const OutArcs out(graph, /*forward=*/true);
   std::vector<int32_t> remaining = use;
   std::vector<int32_t> cursor = InitialCursor(out, graph.num_nodes());
   Walk walk;
@@ -331,7 +259,7 @@ ConnectSubtoursResult ConnectSubtours(
   }
   CheckCosts(graph);
 
-  const OutArcs out(graph);
+  internal::ShortestPaths paths(graph, /*forward=*/true);
   // Node -> subtours passing it, each with the position of its first arc
   // leaving the node (for the rotation).
   const size_t n = static_cast<size_t>(graph.num_nodes());
@@ -379,15 +307,15 @@ ConnectSubtoursResult ConnectSubtours(
     run_subtour(at_depot.front().first, at_depot.front().second);
   }
   while (result.subtour_order.size() < subtours.size()) {
-    const ShortestPathTree tree = Dijkstra(graph, out, position);
+    paths.Run(position);
     // Nearest node of an unvisited subtour; ties by node id, then subtour.
     int32_t best_node = -1;
     int32_t best_subtour = -1;
     int32_t best_first = -1;
     for (size_t v = 0; v < n; ++v) {
-      const double d = tree.dist[v];
+      const double d = paths.Distance(static_cast<int32_t>(v));
       if (d == kInf) continue;
-      if (best_node >= 0 && !(d < tree.dist[static_cast<size_t>(best_node)])) {
+      if (best_node >= 0 && !(d < paths.Distance(best_node))) {
         continue;
       }
       for (const auto& [index, first] : at_node[v]) {
@@ -409,17 +337,17 @@ ConnectSubtoursResult ConnectSubtours(
                   std::to_string(position) + " (unvisited subtours: " +
                   unreached + ")");
     }
-    travel(tree.PathTo(graph, best_node));
+    travel(paths.Path(best_node));
     position = best_node;
     run_subtour(best_subtour, best_first);
   }
   if (position != graph.depot) {
-    const ShortestPathTree tree = Dijkstra(graph, out, position);
-    if (tree.dist[static_cast<size_t>(graph.depot)] == kInf) {
+    paths.Run(position);
+    if (paths.Distance(graph.depot) == kInf) {
       return fail("the depot (node " + std::to_string(graph.depot) +
                   ") is not reachable from node " + std::to_string(position));
     }
-    travel(tree.PathTo(graph, graph.depot));
+    travel(paths.Path(graph.depot));
   }
   result.total_steps = static_cast<int64_t>(arcs.size());
   result.walk.cost = WalkCost(graph, arcs);
