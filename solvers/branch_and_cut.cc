@@ -304,6 +304,14 @@ class BranchAndCut::Impl {
   int32_t n() const { return problem_.lp.num_cols(); }
   double Cutoff() const;  // prune nodes whose bound is at or above this
   double RoundBound(double bound) const;
+  // The bound an optimal LP result proves (rounded when the objective is
+  // integral): Clp returns a vertex with exact objective; Ipopt a
+  // near-optimal interior point, whose safe bound is the dual objective D(y).
+  double LpBound(const LpResult& lp) const;
+  // `x` with its integer columns rounded to integers.
+  std::vector<double> RoundedOnIntegers(std::span<const double> x) const;
+  // One pseudocost observation: bound gain per unit of distance moved.
+  void RecordPseudocost(int32_t col, bool up, double gain_per_unit);
   bool LimitReached();
   void ApplyBounds(const Node& node, bool* feasible);
   NodeOutcome ProcessNode(Node* node, std::vector<Node*>* children);
@@ -457,6 +465,32 @@ bool BranchAndCut::Impl::PrunedByBound(double bound) {
   return true;
 }
 
+double BranchAndCut::Impl::LpBound(const LpResult& lp) const {
+  return RoundBound(
+      backend_->kind() == LpBackendKind::kClp
+          ? lp.objective
+          : SafeLpDualBound(backend_->model(), lp,
+                            10.0 * backend_->options().dual_tolerance));
+}
+
+std::vector<double> BranchAndCut::Impl::RoundedOnIntegers(
+    std::span<const double> x) const {
+  std::vector<double> rounded(x.begin(), x.end());
+  for (int32_t j = 0; j < n(); ++j) {
+    if (problem_.integer[j]) rounded[j] = std::round(rounded[j]);
+  }
+  return rounded;
+}
+
+void BranchAndCut::Impl::RecordPseudocost(int32_t col, bool up,
+                                          double gain_per_unit) {
+  const int d = up ? 1 : 0;
+  pc_sum_[d][col] += gain_per_unit;
+  ++pc_count_[d][col];
+  pc_total_sum_ += gain_per_unit;
+  ++pc_total_count_;
+}
+
 double BranchAndCut::Impl::RoundBound(double bound) const {
   if (!integral_objective_ || !std::isfinite(bound)) return bound;
   return std::ceil(bound - 1e-6);
@@ -512,10 +546,7 @@ void BranchAndCut::Impl::SetIncumbent(std::span<const double> solution) {
     throw InputError("BranchAndCut::SetIncumbent: infeasible solution: " +
                      why);
   }
-  std::vector<double> rounded(solution.begin(), solution.end());
-  for (int32_t j = 0; j < n(); ++j) {
-    if (problem_.integer[j]) rounded[j] = std::round(rounded[j]);
-  }
+  std::vector<double> rounded = RoundedOnIntegers(solution);
   const double objective = problem_.lp.Objective(rounded);
   if (!result_.has_solution || objective < result_.objective) {
     result_.has_solution = true;
@@ -530,10 +561,7 @@ void BranchAndCut::Impl::OfferSolution(std::span<const double> solution,
   CW_CHECK(why.empty(),
            ("BranchAndCut: a callback returned an infeasible solution: " + why)
                .c_str());
-  std::vector<double> rounded(solution.begin(), solution.end());
-  for (int32_t j = 0; j < n(); ++j) {
-    if (problem_.integer[j]) rounded[j] = std::round(rounded[j]);
-  }
+  std::vector<double> rounded = RoundedOnIntegers(solution);
   const double objective = problem_.lp.Objective(rounded);
   if (result_.has_solution &&
       objective >= result_.objective - 1e-9 * std::max(1.0, objective)) {
@@ -732,11 +760,7 @@ double BranchAndCut::Impl::ProbeBound(int32_t col, double lo, double hi,
   result_.lp_seconds += lp.seconds;
   if (lp.status == LpStatus::kInfeasible) return kInf;
   if (!lp.optimal()) return std::numeric_limits<double>::quiet_NaN();
-  return RoundBound(backend_->kind() == LpBackendKind::kClp
-                        ? lp.objective
-                        : SafeLpDualBound(backend_->model(), lp,
-                                          10.0 * backend_->options()
-                                                     .dual_tolerance));
+  return LpBound(lp);
 }
 
 int32_t BranchAndCut::Impl::SelectBranchColumn(std::span<const double> x,
@@ -805,18 +829,8 @@ int32_t BranchAndCut::Impl::SelectBranchColumn(std::span<const double> x,
     const double gain_down = std::isfinite(down) ? std::max(0.0, down - bound)
                                                  : big;
     const double gain_up = std::isfinite(up) ? std::max(0.0, up - bound) : big;
-    if (std::isfinite(down)) {
-      pc_sum_[0][c.col] += gain_down / c.f;
-      ++pc_count_[0][c.col];
-      pc_total_sum_ += gain_down / c.f;
-      ++pc_total_count_;
-    }
-    if (std::isfinite(up)) {
-      pc_sum_[1][c.col] += gain_up / (1.0 - c.f);
-      ++pc_count_[1][c.col];
-      pc_total_sum_ += gain_up / (1.0 - c.f);
-      ++pc_total_count_;
-    }
+    if (std::isfinite(down)) RecordPseudocost(c.col, false, gain_down / c.f);
+    if (std::isfinite(up)) RecordPseudocost(c.col, true, gain_up / (1.0 - c.f));
     c.score = std::max(gain_down, 1e-6) * std::max(gain_up, 1e-6);
   }
   int32_t best = -1;
@@ -835,13 +849,8 @@ void BranchAndCut::Impl::UpdatePseudocost(const Node& node, double bound) {
       !std::isfinite(node.bound) || node.branched_fraction <= 0.0) {
     return;
   }
-  const double gain =
-      std::max(0.0, bound - node.bound) / node.branched_fraction;
-  const int d = node.branched_up ? 1 : 0;
-  pc_sum_[d][node.branched_col] += gain;
-  ++pc_count_[d][node.branched_col];
-  pc_total_sum_ += gain;
-  ++pc_total_count_;
+  RecordPseudocost(node.branched_col, node.branched_up,
+                   std::max(0.0, bound - node.bound) / node.branched_fraction);
 }
 
 double BranchAndCut::Impl::GlobalBound() const {
@@ -951,13 +960,7 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
       return NodeOutcome::kPruned;
     }
     AgeCuts(lp);
-    // Clp returns a vertex with exact objective; Ipopt a near-optimal
-    // interior point, whose safe bound is the dual objective D(y).
-    const double lp_bound = RoundBound(
-        backend_->kind() == LpBackendKind::kClp
-            ? lp.objective
-            : SafeLpDualBound(backend_->model(), lp,
-                              10.0 * backend_->options().dual_tolerance));
+    const double lp_bound = LpBound(lp);
     bound = std::max(node->bound, lp_bound);
     if (first_solve) {
       UpdatePseudocost(*node, lp_bound);
@@ -968,10 +971,7 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
     if (PrunedByBound(bound)) return NodeOutcome::kPruned;
 
     if (IsIntegral(lp.x)) {
-      std::vector<double> x = lp.x;
-      for (int32_t j = 0; j < n(); ++j) {
-        if (problem_.integer[j]) x[j] = std::round(x[j]);
-      }
+      const std::vector<double> x = RoundedOnIntegers(lp.x);
       const auto sep_start = Clock::now();
       cuts.clear();
       solution.clear();

@@ -131,9 +131,14 @@ int32_t ConnectivitySeparator::SupportComponents(
 
 int32_t ConnectivitySeparator::CutsForSet(std::span<const double> x,
                                           const std::vector<uint8_t>& in_set,
-                                          double out_capacity,
                                           std::vector<LpRow>* cuts) {
   const double tol = options_.violation_tolerance;
+  // Arc a is in T(S): it has an end in S.
+  auto touches = [&](int32_t a) {
+    const GraphArc& arc = graph_.arcs[static_cast<size_t>(a)];
+    return in_set[static_cast<size_t>(arc.tail)] ||
+           in_set[static_cast<size_t>(arc.head)];
+  };
   std::vector<LpTerm> out_terms;
   double best_y = -1.0;
   int32_t best_usage = -1;
@@ -147,7 +152,6 @@ int32_t ConnectivitySeparator::CutsForSet(std::span<const double> x,
       best_usage = y;
     }
   }
-  (void)out_capacity;
   double out_value = 0.0;
   for (const LpTerm& t : out_terms) out_value += x[t.index];
 
@@ -169,11 +173,7 @@ int32_t ConnectivitySeparator::CutsForSet(std::span<const double> x,
     for (size_t r = 0; r < mip_.coverage_rows.size(); ++r) {
       double outside = 0.0;
       for (const int32_t a : mip_.coverage_rows[r]) {
-        const GraphArc& arc = graph_.arcs[static_cast<size_t>(a)];
-        if (in_set[static_cast<size_t>(arc.tail)] ||
-            in_set[static_cast<size_t>(arc.head)]) {
-          continue;
-        }
+        if (touches(a)) continue;
         outside += x[a];
         if (outside + out_value >= 1.0 - tol) break;
       }
@@ -195,12 +195,7 @@ int32_t ConnectivitySeparator::CutsForSet(std::span<const double> x,
       row.terms = out_terms;
       for (const int32_t a :
            mip_.coverage_rows[static_cast<size_t>(violated[k].second)]) {
-        const GraphArc& arc = graph_.arcs[static_cast<size_t>(a)];
-        if (in_set[static_cast<size_t>(arc.tail)] ||
-            in_set[static_cast<size_t>(arc.head)]) {
-          continue;
-        }
-        row.terms.push_back({a, 1.0});
+        if (!touches(a)) row.terms.push_back({a, 1.0});
       }
       if (row.terms.size() == out_terms.size()) {
         if (plain_cut_added) continue;
@@ -264,7 +259,7 @@ void ConnectivitySeparator::GrowSets(std::span<const double> x, int32_t home,
         std::vector<int32_t> sorted = members;
         std::sort(sorted.begin(), sorted.end());
         if (tried->count(sorted) == 0) {
-          CutsForSet(x, in_set, out_value, cuts);
+          CutsForSet(x, in_set, cuts);
           tried->insert(std::move(sorted));
           if (cuts->size() - first >=
               static_cast<size_t>(options_.max_cuts_per_round)) {
@@ -337,7 +332,7 @@ bool ConnectivitySeparator::SeparateIntegral(std::span<const double> x,
     if (c == home) continue;
     ++others;
     for (size_t i = 0; i < in_set.size(); ++i) in_set[i] = component[i] == c;
-    CutsForSet(x, in_set, 0.0, cuts);
+    CutsForSet(x, in_set, cuts);
   }
   if (others > 1) {
     // The union of the other components: a row covered only away from q0
@@ -346,7 +341,7 @@ bool ConnectivitySeparator::SeparateIntegral(std::span<const double> x,
     for (size_t i = 0; i < in_set.size(); ++i) {
       in_set[i] = component[i] >= 0 && component[i] != home;
     }
-    CutsForSet(x, in_set, 0.0, cuts);
+    CutsForSet(x, in_set, cuts);
   }
   return false;
 }
@@ -382,7 +377,7 @@ void ConnectivitySeparator::SeparateFractional(std::span<const double> x,
       std::fill(in_set.begin(), in_set.end(), 0);
       for (const int32_t i : members) in_set[static_cast<size_t>(i)] = 1;
       tried.insert(std::move(members));
-      CutsForSet(x, in_set, 0.0, cuts);
+      CutsForSet(x, in_set, cuts);
       if (cuts->size() - first >=
           static_cast<size_t>(options_.max_cuts_per_round)) {
         return;
@@ -478,7 +473,7 @@ void ConnectivitySeparator::SeparateFractional(std::span<const double> x,
       }
     }
     if (in_set[static_cast<size_t>(graph_.depot)]) continue;  // round-off
-    if (CutsForSet(x, in_set, flow, cuts) > 0) {
+    if (CutsForSet(x, in_set, cuts) > 0) {
       for (int32_t k = 0; k < n; ++k) {
         if (in_set[static_cast<size_t>(k)]) done[static_cast<size_t>(k)] = 1;
       }

@@ -94,7 +94,7 @@ class ConnectivitySeparator {
  private:
   // Cuts for node set S (in_set marks it); returns how many were added.
   int32_t CutsForSet(std::span<const double> x,
-                     const std::vector<uint8_t>& in_set, double out_capacity,
+                     const std::vector<uint8_t>& in_set,
                      std::vector<LpRow>* cuts);
   // Weak components of the arcs with x_a > threshold; component[i] = -1 for
   // nodes without such arcs.
