@@ -70,9 +70,10 @@ int RunBuildGraph(const BuildGraphArgs& args, std::ostream& out) {
 
   BuiltScene built = BuildScene(config);
   const int32_t triangles = built.scene->num_inspected_triangles();
-  InspectionProblem problem(std::move(built.scene), std::move(built.structure),
-                            config.sonar, config.vehicle, config.cspace);
-  const Configuration q0 = config.start ? *config.start : problem.DefaultStart();
+  const std::unique_ptr<InspectionProblem> problem_ptr =
+      MakeInspectionProblem(config, std::move(built));
+  const InspectionProblem& problem = *problem_ptr;
+  const Configuration q0 = StartConfiguration(config, problem);
   const RoadmapBuilder builder(config.planner, problem.sonar(),
                                problem.validator());
   const RoadmapResult result = builder.Build(q0);

@@ -278,11 +278,10 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   BuiltScene built = BuildScene(config);
   const int32_t triangles = built.scene->num_inspected_triangles();
   const int32_t parts = static_cast<int32_t>(built.parts.size());
-  const InspectionProblem problem(std::move(built.scene),
-                                  std::move(built.structure), config.sonar,
-                                  config.vehicle, config.cspace);
-  const Configuration q0 =
-      config.start ? *config.start : problem.DefaultStart();
+  const std::unique_ptr<InspectionProblem> problem_ptr =
+      MakeInspectionProblem(config, std::move(built));
+  const InspectionProblem& problem = *problem_ptr;
+  const Configuration q0 = StartConfiguration(config, problem);
   CheckStart(problem, q0, config.start.has_value());
   const double scene_seconds = SecondsSince(start);
   {

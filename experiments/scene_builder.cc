@@ -95,4 +95,16 @@ BuiltScene BuildScene(const ExperimentConfig& config) {
   return built;
 }
 
+std::unique_ptr<InspectionProblem> MakeInspectionProblem(
+    const ExperimentConfig& config, BuiltScene&& built) {
+  return std::make_unique<InspectionProblem>(
+      std::move(built.scene), std::move(built.structure), config.sonar,
+      config.vehicle, config.cspace);
+}
+
+Configuration StartConfiguration(const ExperimentConfig& config,
+                                 const InspectionProblem& problem) {
+  return config.start ? *config.start : problem.DefaultStart();
+}
+
 }  // namespace coverwalk

@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "core/inspection_problem.h"
 #include "core/mesh_loader.h"
 #include "core/scene.h"
 #include "core/structure.h"
@@ -33,5 +34,17 @@ struct BuiltScene {
 // for a procedural part that cannot be built, and for a scene without an
 // inspected triangle.
 BuiltScene BuildScene(const ExperimentConfig& config);
+
+// The inspection problem of a config, the same for every verb (build-graph,
+// plan, verify): `built`'s scene and structure (moved from) with the
+// config's sonar, vehicle and C-space box. Heap-held: InspectionProblem is
+// immovable. Throws InputError as InspectionProblem does.
+std::unique_ptr<InspectionProblem> MakeInspectionProblem(
+    const ExperimentConfig& config, BuiltScene&& built);
+
+// The config's start configuration, or the problem's DefaultStart() when the
+// config gives none.
+Configuration StartConfiguration(const ExperimentConfig& config,
+                                 const InspectionProblem& problem);
 
 }  // namespace coverwalk

@@ -165,11 +165,10 @@ int RunVerify(const VerifyArgs& args, std::ostream& out) {
   const ExperimentConfig config =
       LoadExperimentConfig(args.config, args.overrides);
   BuiltScene built = BuildScene(config);
-  const InspectionProblem problem(std::move(built.scene),
-                                  std::move(built.structure), config.sonar,
-                                  config.vehicle, config.cspace);
+  const std::unique_ptr<InspectionProblem> problem =
+      MakeInspectionProblem(config, std::move(built));
 
-  const WalkVerifyResult result = VerifyWalk(problem, graph, walk, options);
+  const WalkVerifyResult result = VerifyWalk(*problem, graph, walk, options);
   out << (args.quiet ? result.BriefReport() + "\n" : result.FullReport());
   out.flush();
   return result.verified() ? kExitOk : kExitVerificationFailed;
