@@ -148,30 +148,6 @@ std::string DrawFigures(const std::string& dir) {
   return "figures in " + dir + "/figures";
 }
 
-// One JSON value as text (JsonWriter::Finish without the newline).
-template <typename Fn>
-std::string JsonText(Fn&& write) {
-  JsonWriter json;
-  write(json);
-  std::string text = json.Finish();
-  if (!text.empty() && text.back() == '\n') text.pop_back();
-  return text;
-}
-
-// A JSON object assembled from values already in text form (JsonWriter has
-// no way to embed one writer's output in another's).
-class JsonObjectText {
- public:
-  void Add(std::string_view key, std::string value) {
-    text_ +=
-        (text_.empty() ? "{" : ", ") + JsonQuote(key) + ": " + std::move(value);
-  }
-  std::string Finish() const { return (text_.empty() ? "{" : text_) + "}"; }
-
- private:
-  std::string text_;
-};
-
 double NullIfNegative(double s) { return s < 0.0 ? std::nan("") : s; }
 
 struct ModeRun {
@@ -179,18 +155,17 @@ struct ModeRun {
   std::optional<WalkVerifyResult> verification;  // when there is a walk
 };
 
-std::string ModeJson(const ModeRun& run) {
-  std::string block = JsonText(
-      [&](JsonWriter& j) { WritePostmanSolutionJson(run.solution, &j); });
-  CW_CHECK(!block.empty() && block.back() == '}', "plan: mode JSON");
-  block.pop_back();
-  block += ", \"verification\": ";
+// `key`: the mode's solve (WritePostmanSolutionFields) and its verification
+// (null without a walk).
+void WriteModeJson(std::string_view key, const ModeRun& run, JsonWriter* json) {
+  JsonWriter& j = *json;
+  j.Key(key).BeginObject();
+  WritePostmanSolutionFields(run.solution, &j);
+  j.Key("verification");
   if (!run.verification) {
-    block += "null}";
-    return block;
-  }
-  const WalkVerifyResult& v = *run.verification;
-  block += JsonText([&](JsonWriter& j) {
+    j.Null();
+  } else {
+    const WalkVerifyResult& v = *run.verification;
     j.BeginObject();
     j.Field("verified", v.verified());
     j.Field("covered", v.covered_targets);
@@ -200,9 +175,8 @@ std::string ModeJson(const ModeRun& run) {
     for (const std::string& p : v.problems) j.String(p);
     j.EndArray();
     j.EndObject();
-  });
-  block += "}";
-  return block;
+  }
+  j.EndObject();
 }
 
 void PrintMode(std::ostream& out, const ModeRun& run) {
@@ -378,84 +352,81 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   WriteFileAtomically(dir + "/mesh.obj", SceneObj(problem.scene()));
   WriteFileAtomically(dir + "/roadmap.ply", RoadmapPly(graph));
 
-  JsonObjectText summary;
-  summary.Add("format", JsonQuote("coverwalk-plan-summary"));
-  summary.Add("version", "1");
-  summary.Add("name", JsonQuote(name));
-  summary.Add("config", JsonQuote(args.input));
-  summary.Add("seed", std::to_string(config.seed));
-  summary.Add("overrides", JsonText([&](JsonWriter& j) {
-                j.BeginArray();
-                for (const std::string& o : args.overrides) j.String(o);
-                j.EndArray();
-              }));
-  summary.Add("structure", JsonText([&](JsonWriter& j) {
-                j.BeginObject();
-                j.Field("nodes", problem.structure().size());
-                j.Field("triangles", triangles);
-                j.Field("parts", parts);
-                j.EndObject();
-              }));
-  summary.Add("roadmap", JsonText([&](JsonWriter& j) {
-                j.BeginObject();
-                j.Field("status", RoadmapStatusName(roadmap.status));
-                j.Field("graph_nodes", graph.num_nodes());
-                j.Field("graph_edges", graph.num_arcs() / 2);
-                j.Field("arcs", graph.num_arcs());
-                j.Field("seconds_to_95", NullIfNegative(roadmap.seconds_to_95));
-                j.Field("seconds_to_100",
-                        NullIfNegative(roadmap.seconds_to_100));
-                j.Field("seconds", roadmap.seconds);
-                j.Field("coverage", roadmap.coverage());
-                j.Key("unobservable").BeginArray();
-                for (const UnobservableNode& u : graph.unobservable) {
-                  j.BeginObject();
-                  j.Field("node", u.node);
-                  j.Key("position").BeginArray();
-                  j.Number(u.position.x()).Number(u.position.y());
-                  j.Number(u.position.z());
-                  j.EndArray();
-                  j.Field("reason", u.reason);
-                  j.EndObject();
-                }
-                j.EndArray();
-                j.Field("samples", roadmap.samples);
-                j.Field("view_searches", roadmap.view_searches);
-                j.EndObject();
-              }));
-  if (approx) summary.Add("approx", ModeJson(*approx));
-  if (exact) summary.Add("exact", ModeJson(*exact));
+  JsonWriter j;
+  j.BeginObject();
+  j.Field("format", "coverwalk-plan-summary");
+  j.Field("version", int64_t{1});
+  j.Field("name", name);
+  j.Field("config", args.input);
+  j.Key("seed").Integer(static_cast<int64_t>(config.seed));
+  j.Key("overrides");
+  j.BeginArray();
+  for (const std::string& o : args.overrides) j.String(o);
+  j.EndArray();
+  j.Key("structure");
+  j.BeginObject();
+  j.Field("nodes", problem.structure().size());
+  j.Field("triangles", triangles);
+  j.Field("parts", parts);
+  j.EndObject();
+  j.Key("roadmap");
+  j.BeginObject();
+  j.Field("status", RoadmapStatusName(roadmap.status));
+  j.Field("graph_nodes", graph.num_nodes());
+  j.Field("graph_edges", graph.num_arcs() / 2);
+  j.Field("arcs", graph.num_arcs());
+  j.Field("seconds_to_95", NullIfNegative(roadmap.seconds_to_95));
+  j.Field("seconds_to_100",
+          NullIfNegative(roadmap.seconds_to_100));
+  j.Field("seconds", roadmap.seconds);
+  j.Field("coverage", roadmap.coverage());
+  j.Key("unobservable").BeginArray();
+  for (const UnobservableNode& u : graph.unobservable) {
+    j.BeginObject();
+    j.Field("node", u.node);
+    j.Key("position").BeginArray();
+    j.Number(u.position.x()).Number(u.position.y());
+    j.Number(u.position.z());
+    j.EndArray();
+    j.Field("reason", u.reason);
+    j.EndObject();
+  }
+  j.EndArray();
+  j.Field("samples", roadmap.samples);
+  j.Field("view_searches", roadmap.view_searches);
+  j.EndObject();
+  if (approx) WriteModeJson("approx", *approx, &j);
+  if (exact) WriteModeJson("exact", *exact, &j);
   const double nan = std::nan("");
   auto cost_of = [&](const std::optional<ModeRun>& run) {
     return run && run->solution.has_walk() ? run->solution.cost : nan;
   };
   const double approx_cost = cost_of(approx);
   const double exact_cost = cost_of(exact);
-  summary.Add("comparison", JsonText([&](JsonWriter& j) {
-                j.BeginObject();
-                j.Field("approx_cost", approx_cost);
-                j.Field("exact_cost", exact_cost);
-                j.Field("exact_bound", exact ? exact->solution.bound : nan);
-                j.Field("exact_gap", exact && exact->solution.has_walk()
-                                         ? exact->solution.gap
-                                         : nan);
-                j.Field("saving", approx_cost > 0.0
-                                      ? 1.0 - exact_cost / approx_cost
-                                      : nan);
-                j.EndObject();
-              }));
+  j.Key("comparison");
+  j.BeginObject();
+  j.Field("approx_cost", approx_cost);
+  j.Field("exact_cost", exact_cost);
+  j.Field("exact_bound", exact ? exact->solution.bound : nan);
+  j.Field("exact_gap", exact && exact->solution.has_walk()
+                           ? exact->solution.gap
+                           : nan);
+  j.Field("saving", approx_cost > 0.0
+                        ? 1.0 - exact_cost / approx_cost
+                        : nan);
+  j.EndObject();
   const double total_seconds = SecondsSince(start);
-  summary.Add("seconds", JsonText([&](JsonWriter& j) {
-                j.BeginObject();
-                j.Field("scene", scene_seconds);
-                j.Field("roadmap", roadmap.seconds);
-                j.Field("approx", approx ? approx->solution.seconds : nan);
-                j.Field("exact", exact ? exact->solution.seconds : nan);
-                j.Field("verify", verify_seconds);
-                j.Field("total", total_seconds);
-                j.EndObject();
-              }));
-  WriteFileAtomically(dir + "/summary.json", summary.Finish() + "\n");
+  j.Key("seconds");
+  j.BeginObject();
+  j.Field("scene", scene_seconds);
+  j.Field("roadmap", roadmap.seconds);
+  j.Field("approx", approx ? approx->solution.seconds : nan);
+  j.Field("exact", exact ? exact->solution.seconds : nan);
+  j.Field("verify", verify_seconds);
+  j.Field("total", total_seconds);
+  j.EndObject();
+  j.EndObject();
+  WriteFileAtomically(dir + "/summary.json", j.Finish());
   err << "plan: results written to " << dir << " (" << Num(total_seconds, 3)
       << " s)\n"
       << std::flush;

@@ -54,8 +54,13 @@ std::string WalkCsv(const CoverageGraph& graph, const Walk& walk) {
 }
 
 void WritePostmanSolutionJson(const PostmanSolution& s, JsonWriter* json) {
+  json->BeginObject();
+  WritePostmanSolutionFields(s, json);
+  json->EndObject();
+}
+
+void WritePostmanSolutionFields(const PostmanSolution& s, JsonWriter* json) {
   JsonWriter& j = *json;
-  j.BeginObject();
   j.Field("mode", PostmanModeName(s.mode));
   j.Field("lp", LpBackendKindName(s.lp));
   j.Field("status", PostmanStatusName(s.status));
@@ -102,7 +107,6 @@ void WritePostmanSolutionJson(const PostmanSolution& s, JsonWriter* json) {
   j.Field("lp_seconds", r.lp_seconds);
   j.Field("separation_seconds", r.separation_seconds);
   j.Field("heuristic_seconds", r.heuristic_seconds);
-  j.EndObject();
   j.EndObject();
 }
 

@@ -50,5 +50,8 @@ std::string WalkCsv(const CoverageGraph& graph, const Walk& walk);
 // The per-mode block of summary.json (an object).
 class JsonWriter;
 void WritePostmanSolutionJson(const PostmanSolution& s, JsonWriter* json);
+// Its fields alone, into an object the caller has opened (plan adds its
+// verification beside them).
+void WritePostmanSolutionFields(const PostmanSolution& s, JsonWriter* json);
 
 }  // namespace coverwalk
