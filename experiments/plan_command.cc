@@ -1,6 +1,5 @@
 #include "experiments/plan_command.h"
 
-#include <sys/wait.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -110,42 +109,23 @@ void CheckStart(const InspectionProblem& problem, const Configuration& q0,
   }
 }
 
-std::string ShellQuote(const std::string& s) {
-  std::string out = "'";
-  for (const char c : s) {
-    if (c == '\'') {
-      out += "'\\''";
-    } else {
-      out += c;
-    }
-  }
-  return out + "'";
-}
-
-// Runs the figure script (experiments/plot_command.h finds it and a Python
-// with matplotlib); returns the stdout line that says where the figures are,
-// or why there are none.
+// Draws the figures with `coverwalk plot`'s RunPlot; returns the stdout
+// line that says where the figures are, or why there are none.
 std::string DrawFigures(const std::string& dir) {
-  const std::string script = FindPlotScript();
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(script, ec)) {
-    return "figures skipped: " + script + " not found";
+  PlotArgs plot;
+  plot.dir = dir;
+  plot.script_stdout_to_stderr = true;
+  std::ostringstream why;
+  const int code = RunPlot(plot, why);
+  if (code == kExitOk) return "figures in " + dir + "/figures";
+  std::string reason = why.str();
+  if (reason.rfind("error: ", 0) == 0) reason.erase(0, 7);
+  while (!reason.empty() && reason.back() == '\n') reason.pop_back();
+  if (reason.empty()) {
+    reason = std::filesystem::path(FindPlotScript()).filename().string() +
+             " failed (exit " + std::to_string(code) + ", see stderr)";
   }
-  std::string error;
-  const std::string python = FindPlotPython(&error);
-  if (python.empty()) return "figures skipped: " + error;
-  // The script's own output goes to stderr: stdout is the summary.
-  const std::string command = ShellQuote(python) + " " + ShellQuote(script) +
-                              " " + ShellQuote(dir) + " 1>&2";
-  const int status = std::system(command.c_str());
-  if (status != 0) {
-    const int code =
-        status != -1 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    return "figures skipped: " +
-           std::filesystem::path(script).filename().string() +
-           " failed (exit " + std::to_string(code) + ", see stderr)";
-  }
-  return "figures in " + dir + "/figures";
+  return "figures skipped: " + reason;
 }
 
 double NullIfNegative(double s) { return s < 0.0 ? std::nan("") : s; }

@@ -37,7 +37,8 @@ struct SpawnOutcome {
 
 // Runs `argv` (argv[0] looked up on PATH) and waits for it. With `silent`,
 // its stdout and stderr go to /dev/null.
-SpawnOutcome Spawn(const std::vector<std::string>& argv, bool silent) {
+SpawnOutcome Spawn(const std::vector<std::string>& argv, bool silent,
+                   bool stdout_to_stderr = false) {
   std::vector<char*> pointers;
   pointers.reserve(argv.size() + 1);
   for (const std::string& a : argv) {
@@ -48,6 +49,12 @@ SpawnOutcome Spawn(const std::vector<std::string>& argv, bool silent) {
   posix_spawn_file_actions_t actions;
   if (posix_spawn_file_actions_init(&actions) != 0) {
     throw std::runtime_error("posix_spawn_file_actions_init failed");
+  }
+  if (stdout_to_stderr && !silent &&
+      posix_spawn_file_actions_adddup2(&actions, STDERR_FILENO,
+                                       STDOUT_FILENO) != 0) {
+    posix_spawn_file_actions_destroy(&actions);
+    throw std::runtime_error("posix_spawn_file_actions_adddup2 failed");
   }
   if (silent) {
     for (int fd : {STDOUT_FILENO, STDERR_FILENO}) {
@@ -153,7 +160,8 @@ int RunPlot(const PlotArgs& args, std::ostream& err) {
     argv.push_back("--out");
     argv.push_back(args.out);
   }
-  const SpawnOutcome run = Spawn(argv, /*silent=*/false);
+  const SpawnOutcome run =
+      Spawn(argv, /*silent=*/false, args.script_stdout_to_stderr);
   if (!run.started) {
     err << "error: cannot run " << python << ": "
         << std::strerror(run.errno_value) << "\n";

@@ -26,6 +26,8 @@ namespace coverwalk {
 struct PlotArgs {
   std::string dir;  // result folder to read
   std::string out;  // figure folder; empty = <dir>/figures
+  // The script's stdout goes to stderr (plan: its stdout is the summary).
+  bool script_stdout_to_stderr = false;
 };
 
 void RegisterPlotCommand(CLI::App& app, CommandAction* action);
