@@ -685,6 +685,23 @@ std::vector<std::string> PlanArguments(const SweepSpec& spec,
   return args;
 }
 
+namespace {
+
+// Writes results.csv and the summaries, then the line that counts the
+// cells by status.
+void WriteReportsAndCount(const std::string& dir, const SweepSpec& spec,
+                          const std::vector<SweepCell>& cells,
+                          std::ostream& out) {
+  const std::vector<CellOutcome> outcomes = WriteReports(dir, spec, cells);
+  size_t counts[3] = {0, 0, 0};
+  for (const CellOutcome& o : outcomes) ++counts[static_cast<int>(o.status)];
+  out << "sweep: " << cells.size() << " cells: " << counts[0] << " ok, "
+      << counts[1] << " failed, " << counts[2] << " missing; "
+      << (fs::path(dir) / "results.csv").string() << "\n";
+}
+
+}  // namespace
+
 int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
   if (args.jobs < 1) {
     throw InputError("--jobs: " + std::to_string(args.jobs) +
@@ -717,13 +734,7 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
 
   if (args.merge) {
     RecordOrCheckSweep(args.out, spec, cells);
-    const std::vector<CellOutcome> outcomes =
-        WriteReports(args.out, spec, cells);
-    size_t counts[3] = {0, 0, 0};
-    for (const CellOutcome& o : outcomes) ++counts[static_cast<int>(o.status)];
-    out << "sweep: " << cells.size() << " cells: " << counts[0] << " ok, "
-        << counts[1] << " failed, " << counts[2] << " missing; "
-        << (fs::path(args.out) / "results.csv").string() << "\n";
+    WriteReportsAndCount(args.out, spec, cells, out);
     return kExitOk;
   }
 
@@ -811,13 +822,7 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
            "reports with: coverwalk sweep "
         << args.sweep_file << " --out " << args.out << " --merge\n";
   } else {
-    const std::vector<CellOutcome> outcomes =
-        WriteReports(args.out, spec, cells);
-    size_t counts[3] = {0, 0, 0};
-    for (const CellOutcome& o : outcomes) ++counts[static_cast<int>(o.status)];
-    out << "sweep: " << cells.size() << " cells: " << counts[0] << " ok, "
-        << counts[1] << " failed, " << counts[2] << " missing; "
-        << (fs::path(args.out) / "results.csv").string() << "\n";
+    WriteReportsAndCount(args.out, spec, cells, out);
   }
   return failed > 0 ? kExitFailure : kExitOk;
 }
