@@ -15,6 +15,7 @@ add_library(coverwalk_core
   scene.cc
   sonar_model.cc
   structure.cc
+  swept_fan.cc
   triangle_mesh.cc
   vehicle_model.cc
   view_search.cc

@@ -6,6 +6,7 @@
 
 #include "core/check.h"
 #include "core/errors.h"
+#include "core/swept_fan.h"
 
 namespace coverwalk {
 namespace {
@@ -15,6 +16,45 @@ namespace {
 constexpr double kParallelTolerance = 1e-12;
 
 bool Finite(double x) { return std::isfinite(x); }
+
+// One pose found: the node, the time on the arc, and the node's position
+// (in the index, which outlives the call).
+struct Crossing {
+  int32_t node;
+  double t;
+  const Vec3* position;
+};
+
+// Sorts keys node << 32 | i (node < num_nodes, i ascending as generated):
+// insertion sort for a few, else a stable radix sort on the node bytes
+// (the low half needs no pass: equal nodes keep the order of i).
+void SortKeys(int32_t num_nodes, std::vector<uint64_t>* keys) {
+  const size_t n = keys->size();
+  uint64_t* k = keys->data();
+  if (n <= 48) {
+    for (size_t i = 1; i < n; ++i) {
+      const uint64_t key = k[i];
+      size_t j = i;
+      for (; j > 0 && k[j - 1] > key; --j) k[j] = k[j - 1];
+      k[j] = key;
+    }
+    return;
+  }
+  thread_local std::vector<uint64_t> scratch;
+  scratch.resize(n);
+  uint64_t* from = k;
+  uint64_t* to = scratch.data();
+  for (int shift = 32; shift < 64 && (static_cast<uint64_t>(num_nodes - 1) >>
+                                      (shift - 32)) != 0;
+       shift += 8) {
+    size_t count[257] = {};
+    for (size_t i = 0; i < n; ++i) ++count[((from[i] >> shift) & 0xff) + 1];
+    for (int d = 0; d < 256; ++d) count[d + 1] += count[d];
+    for (size_t i = 0; i < n; ++i) to[count[(from[i] >> shift) & 0xff]++] = from[i];
+    std::swap(from, to);
+  }
+  if (from != k) std::copy(from, from + n, k);
+}
 
 }  // namespace
 
@@ -76,7 +116,7 @@ SonarModel::SonarModel(const SonarOptions& options, const Structure& structure,
 // Range, field of view and incidence of the node at `s` from sensor
 // position p; the slab condition is the caller's. The node record is read
 // only for the incidence limit (its normal).
-bool SonarModel::InFanAt(const SonarFrame& frame, const Vec3& p,
+inline bool SonarModel::InFanAt(const SonarFrame& frame, const Vec3& p,
                          const Vec3& s, int32_t node) const {
   const Vec3 d = s - p;
   const double range_sq = d.squaredNorm();
@@ -123,9 +163,11 @@ void SonarModel::SweptFanPoses(const Configuration& from,
                                const Configuration& to, double yaw,
                                std::vector<int32_t>* nodes,
                                std::vector<Vec3>* positions,
-                               ObserveStats* stats) const {
+                               ObserveStats* stats,
+                               std::vector<Vec3>* targets) const {
   nodes->clear();
   positions->clear();
+  if (targets != nullptr) targets->clear();
   const SonarFrame frame = SonarFrame::FromYawPitch(yaw, to.pitch);
   const Vec3& pu = from.position;
   const Vec3 dp = to.position - pu;
@@ -218,17 +260,17 @@ void SonarModel::SweptFanPoses(const Configuration& from,
   };
 
   int64_t candidates = 0;
-  int64_t in_fan = 0;
-  thread_local std::vector<std::pair<int32_t, double>> crossings;
+  // Poses found, in the order tested: node, time and the node's position.
+  thread_local std::vector<Crossing> crossings;
   crossings.clear();
-  auto on_node = [&](int32_t node, const Vec3& position) {
-    ++candidates;
+  // The exact test of one candidate node at `position`.
+  auto test_node = [&](int32_t node, const Vec3& position) {
     const double c = frame.normal.dot(position - pu);
     if (half_thickness == 0.0) {
       const double t_star = c / denom;
       if (t_star < 0.0 || t_star > 1.0) return;
       if (InFanAt(frame, pu + t_star * dp, position, node)) {
-        crossings.emplace_back(node, t_star);
+        crossings.push_back({node, t_star, &position});
       }
       return;
     }
@@ -248,7 +290,7 @@ void SonarModel::SweptFanPoses(const Configuration& from,
     }
     auto try_time = [&](double t) {
       if (!InFanAt(frame, pu + t * dp, position, node)) return;
-      crossings.emplace_back(node, t);
+      crossings.push_back({node, t, &position});
     };
     try_time(t_star);
     const int k = options_.thickness_samples;
@@ -258,14 +300,59 @@ void SonarModel::SweptFanPoses(const Configuration& from,
                                  static_cast<double>(k - 1));
     }
   };
-  index_.Visit(may_intersect, on_node);
+  if (half_thickness == 0.0) {
+    // A plane fan: the vectorised filter of the sheared prism prunes tree
+    // children and leaf points four at a time, then the survivors are
+    // tested exactly.
+    const SweptFanFilter filter(frame.forward, frame.lateral, frame.normal, pu,
+                                dp, options_.min_range, options_.max_range,
+                                cos_half_fov_, sin_half_fov_, index_);
+    // Survivors are tested after the walk: their exact positions (not read
+    // by the filter) are prefetched meanwhile.
+    thread_local std::vector<std::pair<int32_t, const Vec3*>> survivors;
+    survivors.clear();
+    index_.VisitWide(
+        [&](const NodeIndex::Children& children) {
+          return filter.ChildMask(children);
+        },
+        [&](const NodeIndex::LeafPoints& leaf) {
+          for (int32_t b = 0; b < leaf.num_blocks; ++b) {
+            const NodeIndex::Block& block = leaf.blocks[b];
+            unsigned mask = filter.BlockMask(block.x, block.y, block.z);
+            const int32_t rest = leaf.count - b * NodeIndex::kBlock;
+            if (rest < NodeIndex::kBlock) mask &= (1u << rest) - 1u;
+            while (mask != 0) {
+              const int j = __builtin_ctz(mask);
+              mask &= mask - 1;
+              const Vec3* position = leaf.points + b * NodeIndex::kBlock + j;
+              __builtin_prefetch(position);
+              survivors.emplace_back(block.id[j], position);
+            }
+          }
+          candidates += leaf.count;
+        });
+    for (const auto& [node, position] : survivors) test_node(node, *position);
+  } else {
+    index_.Visit(may_intersect, [&](int32_t node, const Vec3& position) {
+      ++candidates;
+      test_node(node, position);
+    });
+  }
 
-  // Tree order -> node order (then time: deterministic for thick beams).
-  std::sort(crossings.begin(), crossings.end());
+  // Tree order -> node order (then the order tested), through 64-bit keys.
+  thread_local std::vector<uint64_t> keys;
+  keys.resize(crossings.size());
   for (size_t i = 0; i < crossings.size(); ++i) {
-    if (i == 0 || crossings[i].first != crossings[i - 1].first) ++in_fan;
-    nodes->push_back(crossings[i].first);
-    positions->push_back(pu + crossings[i].second * dp);
+    keys[i] = static_cast<uint64_t>(crossings[i].node) << 32 | i;
+  }
+  SortKeys(structure_.size(), &keys);
+  int64_t in_fan = 0;
+  for (size_t k = 0; k < keys.size(); ++k) {
+    const Crossing& crossing = crossings[keys[k] & 0xffffffffu];
+    if (nodes->empty() || nodes->back() != crossing.node) ++in_fan;
+    nodes->push_back(crossing.node);
+    positions->push_back(pu + crossing.t * dp);
+    if (targets != nullptr) targets->push_back(*crossing.position);
   }
   if (stats != nullptr) {
     stats->candidates += candidates;
@@ -283,17 +370,14 @@ std::vector<int32_t> SonarModel::ObserveArc(const Configuration& from,
   thread_local std::vector<uint8_t> occluded;
   ObserveStats local;
   local.arcs = 1;
-  SweptFanPoses(from, to, yaw, &pose_node, &pose_position, &local);
-
-  pose_target.resize(pose_node.size());
-  for (size_t i = 0; i < pose_node.size(); ++i) {
-    pose_target[i] = structure_.nodes[pose_node[i]].position;
-  }
+  SweptFanPoses(from, to, yaw, &pose_node, &pose_position, &local,
+                &pose_target);
   occluded.assign(pose_node.size(), 0);
   rays_.OccludedBatch(pose_position, pose_target, occluded);
   local.rays = static_cast<int64_t>(pose_node.size());
 
   std::vector<int32_t> observed;
+  observed.reserve(static_cast<size_t>(local.in_fan));  // one allocation
   for (size_t i = 0; i < pose_node.size(); ++i) {
     if (occluded[i]) continue;
     // Poses of one node are consecutive: record it once.

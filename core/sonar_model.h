@@ -92,12 +92,15 @@ class SonarModel {
   // nodes of the arc whose fan crossing passes range, field of view and
   // incidence, each with the sensor position(s) to test its line of sight
   // from (several per node with a beam thickness). `nodes` ascending, with
-  // the poses of one node consecutive; `positions` parallel to it.
-  // ObserveArc = SweptFanPoses + RayCaster::OccludedBatch.
+  // the poses of one node consecutive (in the order tested); `positions`
+  // parallel to it, and, when given, `targets`: the node positions (the
+  // other end of each sight line). ObserveArc = SweptFanPoses +
+  // RayCaster::OccludedBatch.
   void SweptFanPoses(const Configuration& from, const Configuration& to,
                      double yaw, std::vector<int32_t>* nodes,
                      std::vector<Vec3>* positions,
-                     ObserveStats* stats = nullptr) const;
+                     ObserveStats* stats = nullptr,
+                     std::vector<Vec3>* targets = nullptr) const;
 
   // Range, field of view, slab and incidence of node `node` from one static
   // pose; no line of sight.

@@ -32,7 +32,16 @@ struct Workload {
   std::vector<std::pair<Configuration, Configuration>> arcs;
   // The sight lines ObserveArc casts, arc by arc.
   std::vector<std::vector<Vec3>> ray_from, ray_to;
+  // FNV-1a over every arc's observed ids: a change of the kernel that keeps
+  // the answers keeps this figure.
+  uint64_t checksum = 14695981039346656037ull;
+  int64_t observed = 0;
 };
+
+std::map<std::string, const Workload*>& Workloads() {
+  static std::map<std::string, const Workload*> workloads;
+  return workloads;
+}
 
 std::unique_ptr<Workload> MakeWorkload(const std::string& name,
                                        TriangleMesh mesh, double spacing,
@@ -79,6 +88,12 @@ std::unique_ptr<Workload> MakeWorkload(const std::string& name,
     }
     w->ray_from.push_back(std::move(positions));
     w->ray_to.push_back(std::move(targets));
+    const std::vector<int32_t> seen = sonar.ObserveArc(from, to);
+    w->observed += static_cast<int64_t>(seen.size());
+    for (int64_t value : seen) {
+      w->checksum = (w->checksum ^ static_cast<uint64_t>(value)) * 1099511628211ull;
+    }
+    w->checksum = (w->checksum ^ 0xffffffffull) * 1099511628211ull;  // arc end
   }
   return w;
 }
@@ -98,6 +113,7 @@ const Workload& Get(const std::string& name) {
                              "/meshes/dtc_hull_stern_section.stl";
     w = MakeWorkload(name, LoadMesh(path, load).mesh, 0.5, 2000, 2);
   }
+  Workloads()[name] = w.get();
   return *cache.emplace(name, std::move(w)).first->second;
 }
 
@@ -176,6 +192,11 @@ class RatioReporter : public benchmark::ConsoleReporter {
       }
       std::printf("ratio %-10s kernel rays/s / raw rays/s = %.3f (goal >= 0.5)\n",
                   structure.c_str(), kernel->second / raw->second);
+    }
+    for (const auto& [name, w] : Workloads()) {
+      std::printf("answers %-10s %zu arcs, %lld observations, checksum %016llx\n",
+                  name.c_str(), w->arcs.size(), static_cast<long long>(w->observed),
+                  static_cast<unsigned long long>(w->checksum));
     }
   }
 

@@ -1,0 +1,69 @@
+// The volume a zero-thickness sonar fan sweeps along one arc, as a
+// conservative single-precision filter over a NodeIndex: four tree children
+// or four leaf points per test, a few vector instructions each.
+//
+// Fan frame (f, l, n) at the arc start p_u, the move dp = p_v - p_u, not
+// parallel to the fan plane (dn = n.dp != 0). A point s crosses the plane at
+// t* = n.(s - p_u) / dn, and there its offset d = s - p(t*) lies in the plane
+// with fan coordinates
+//   a = f.d = F.(s - p_u),  F = f - (df / dn) n,
+//   b = l.d = L.(s - p_u),  L = l - (dl / dn) n,
+// so |d|^2 = a^2 + b^2: the swept volume is the prism of the fan's annular
+// wedge W = {(a, b) : min_range <= |(a, b)| <= max_range, |b| <= tan(h) a}
+// (h the half field of view) sheared along the move, between the planes
+// g = G.(s - p_u) = 0 and g = |dn| (G = sign(dn) n). All three coordinates
+// are linear in s, so over a box c +- k each lies within V.(c - p_u) +-
+// |V|.k, and a box can hold a point of the volume only if those ranges meet
+// [0, |dn|], the wedge's bounding box, both wedge sides and the max-range
+// disc.
+//
+// Single precision with margins: every comparison is widened by a bound on
+// the rounding of the float data (NodeIndex's centres, half extents and
+// points relative to its origin) and of the float arithmetic, so that a node
+// the exact double-precision test accepts always passes. The filter only
+// prunes; the caller tests the survivors exactly.
+#pragma once
+
+#include "core/geometry.h"
+#include "core/node_index.h"
+
+namespace coverwalk {
+
+class SweptFanFilter {
+ public:
+  // `forward`, `lateral`, `normal`: the fan frame; `cos_half_fov`,
+  // `sin_half_fov`: of half the field of view; requires normal.dp != 0.
+  SweptFanFilter(const Vec3& forward, const Vec3& lateral, const Vec3& normal,
+                 const Vec3& start, const Vec3& move, double min_range,
+                 double max_range, double cos_half_fov, double sin_half_fov,
+                 const NodeIndex& index);
+
+  // Bit j set: child j of `children` may hold a point of the swept volume.
+  unsigned ChildMask(const NodeIndex::Children& children) const;
+  // Bit j set: point j of the block of NodeIndex::kBlock points at x, y, z
+  // may lie in the swept volume.
+  unsigned BlockMask(const float* x, const float* y, const float* z) const;
+
+ private:
+  // One linear coordinate V.(s - p_u) in single precision: V, |V| and
+  // V.(p_u - origin); `margin` bounds its rounding error.
+  struct Form {
+    float v[3];
+    float abs_v[3];
+    float offset;
+    float margin;
+  };
+  // `start_rel` = p_u - origin; `bound` = max |coordinate| of the index's
+  // float data; `extra` = other magnitudes the comparisons meet.
+  static Form MakeForm(const Vec3& v, const Vec3& start_rel, double bound,
+                       double extra);
+
+  Form g_, a_, b_;   // crossing depth, along and across the fan
+  Form w1_, w2_;     // wedge sides: -sin(h) a +- cos(h) b <= 0
+  float span_;       // |dn|
+  float a_min_, a_max_, b_max_;  // the wedge's bounding box
+  float range_sq_max_;           // (max_range + margins)^2, rounded up
+  float range_sq_min_;           // (min_range - margins)^2, rounded down
+};
+
+}  // namespace coverwalk
