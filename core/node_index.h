@@ -26,8 +26,12 @@ class NodeIndex {
  public:
   static constexpr int kWidth = 4;  // children per tree node
   static constexpr int kBlock = 4;  // leaf points are padded to blocks of 4
+  // Measured best for the sonar's swept-fan walk (BENCHMARKS.md): 16 and 32
+  // within a few per cent, 8 and 48 slower.
+  static constexpr int kDefaultLeafSize = 24;
 
-  explicit NodeIndex(std::vector<Vec3> points, int leaf_size = 16);
+  explicit NodeIndex(std::vector<Vec3> points,
+                     int leaf_size = kDefaultLeafSize);
 
   // The bounds of one tree node's children, relative to origin(): boxes
   // centre +- half extent. Slots at or past `count` are empty (zero bounds;

@@ -26,12 +26,14 @@ struct Crossing {
 };
 
 // Sorts keys node << 32 | i (node < num_nodes, i ascending as generated):
-// insertion sort for a few, else a stable radix sort on the node bytes
-// (the low half needs no pass: equal nodes keep the order of i).
+// insertion sort for a few, else a stable radix sort on the node bits in
+// 6-bit digits (the low half needs no pass: equal nodes keep the order of
+// i). Small digits keep the per-pass histogram cheap for the usual tens to
+// hundreds of keys.
 void SortKeys(int32_t num_nodes, std::vector<uint64_t>* keys) {
   const size_t n = keys->size();
   uint64_t* k = keys->data();
-  if (n <= 48) {
+  if (n <= 32) {
     for (size_t i = 1; i < n; ++i) {
       const uint64_t key = k[i];
       size_t j = i;
@@ -40,17 +42,21 @@ void SortKeys(int32_t num_nodes, std::vector<uint64_t>* keys) {
     }
     return;
   }
+  constexpr int kDigit = 6;
+  constexpr uint64_t kMask = (1u << kDigit) - 1u;
   thread_local std::vector<uint64_t> scratch;
   scratch.resize(n);
   uint64_t* from = k;
   uint64_t* to = scratch.data();
-  for (int shift = 32; shift < 64 && (static_cast<uint64_t>(num_nodes - 1) >>
-                                      (shift - 32)) != 0;
-       shift += 8) {
-    size_t count[257] = {};
-    for (size_t i = 0; i < n; ++i) ++count[((from[i] >> shift) & 0xff) + 1];
-    for (int d = 0; d < 256; ++d) count[d + 1] += count[d];
-    for (size_t i = 0; i < n; ++i) to[count[(from[i] >> shift) & 0xff]++] = from[i];
+  const uint64_t largest = static_cast<uint64_t>(std::max(num_nodes - 1, 0));
+  for (int shift = 32; shift < 64 && (largest >> (shift - 32)) != 0;
+       shift += kDigit) {
+    size_t count[kMask + 2] = {};
+    for (size_t i = 0; i < n; ++i) ++count[((from[i] >> shift) & kMask) + 1];
+    for (uint64_t d = 0; d <= kMask; ++d) count[d + 1] += count[d];
+    for (size_t i = 0; i < n; ++i) {
+      to[count[(from[i] >> shift) & kMask]++] = from[i];
+    }
     std::swap(from, to);
   }
   if (from != k) std::copy(from, from + n, k);
@@ -309,29 +315,12 @@ void SonarModel::SweptFanPoses(const Configuration& from,
                                 cos_half_fov_, sin_half_fov_, index_);
     // Survivors are tested after the walk: their exact positions (not read
     // by the filter) are prefetched meanwhile.
-    thread_local std::vector<std::pair<int32_t, const Vec3*>> survivors;
+    thread_local std::vector<SweptFanFilter::Candidate> survivors;
     survivors.clear();
-    index_.VisitWide(
-        [&](const NodeIndex::Children& children) {
-          return filter.ChildMask(children);
-        },
-        [&](const NodeIndex::LeafPoints& leaf) {
-          for (int32_t b = 0; b < leaf.num_blocks; ++b) {
-            const NodeIndex::Block& block = leaf.blocks[b];
-            unsigned mask = filter.BlockMask(block.x, block.y, block.z);
-            const int32_t rest = leaf.count - b * NodeIndex::kBlock;
-            if (rest < NodeIndex::kBlock) mask &= (1u << rest) - 1u;
-            while (mask != 0) {
-              const int j = __builtin_ctz(mask);
-              mask &= mask - 1;
-              const Vec3* position = leaf.points + b * NodeIndex::kBlock + j;
-              __builtin_prefetch(position);
-              survivors.emplace_back(block.id[j], position);
-            }
-          }
-          candidates += leaf.count;
-        });
-    for (const auto& [node, position] : survivors) test_node(node, *position);
+    candidates += filter.Collect(&survivors);
+    for (const SweptFanFilter::Candidate& c : survivors) {
+      test_node(c.id, *c.position);
+    }
   } else {
     index_.Visit(may_intersect, [&](int32_t node, const Vec3& position) {
       ++candidates;

@@ -19,15 +19,15 @@ static_assert(NodeIndex::kWidth == 4 && NodeIndex::kBlock == 4,
 using F4 = float __attribute__((vector_size(16)));
 using M4 = int32_t __attribute__((vector_size(16)));
 
-F4 Load(const float* p) {
+inline F4 Load(const float* p) {
   F4 v;
   std::memcpy(&v, p, sizeof v);
   return v;
 }
 
-F4 Max(F4 a, F4 b) { return a > b ? a : b; }
+inline F4 Max(F4 a, F4 b) { return a > b ? a : b; }
 
-unsigned Bits(M4 m) {
+inline unsigned Bits(M4 m) {
 #if defined(__SSE__)
   return static_cast<unsigned>(_mm_movemask_ps(reinterpret_cast<__m128>(m)));
 #else
@@ -42,6 +42,10 @@ float Down(double x) {
   return static_cast<float>(x - std::abs(x) * 0x1.0p-20);
 }
 
+void Splat(float value, float lanes[4]) {
+  for (int i = 0; i < 4; ++i) lanes[i] = value;
+}
+
 // Bound on the relative rounding of one form's value and radius, several
 // times the worst case of the ~16 float roundings a test meets.
 constexpr double kMarginUlps = 64.0 * 0x1.0p-24;
@@ -53,13 +57,15 @@ SweptFanFilter::Form SweptFanFilter::MakeForm(const Vec3& v,
                                               double bound, double extra) {
   Form form;
   for (int axis = 0; axis < 3; ++axis) {
-    form.v[axis] = static_cast<float>(v[axis]);
-    form.abs_v[axis] = std::abs(form.v[axis]);
+    const float component = static_cast<float>(v[axis]);
+    Splat(component, form.v[axis]);
+    Splat(std::abs(component), form.abs_v[axis]);
   }
-  form.offset = static_cast<float>(v.dot(start_rel));
+  Splat(static_cast<float>(v.dot(start_rel)), form.offset);
   const double l1 = v.cwiseAbs().sum();
-  form.margin = Up(
-      kMarginUlps * (l1 * (bound + start_rel.cwiseAbs().maxCoeff()) + extra));
+  Splat(Up(kMarginUlps *
+           (l1 * (bound + start_rel.cwiseAbs().maxCoeff()) + extra)),
+        form.margin);
   return form;
 }
 
@@ -67,7 +73,8 @@ SweptFanFilter::SweptFanFilter(const Vec3& forward, const Vec3& lateral,
                                const Vec3& normal, const Vec3& start,
                                const Vec3& move, double min_range,
                                double max_range, double cos_half_fov,
-                               double sin_half_fov, const NodeIndex& index) {
+                               double sin_half_fov, const NodeIndex& index)
+    : index_(index) {
   const double dn = normal.dot(move);
   const double df = forward.dot(move);
   const double dl = lateral.dot(move);
@@ -82,58 +89,114 @@ SweptFanFilter::SweptFanFilter(const Vec3& forward, const Vec3& lateral,
   b_ = MakeForm(b, start_rel, bound, extra);
   w1_ = MakeForm(-sin_half_fov * a + cos_half_fov * b, start_rel, bound, extra);
   w2_ = MakeForm(-sin_half_fov * a - cos_half_fov * b, start_rel, bound, extra);
-  span_ = Up(std::abs(dn));
-  a_min_ = Down(min_range * cos_half_fov);
-  a_max_ = Up(max_range);
-  b_max_ = Up(max_range * sin_half_fov);
-  const double reach = max_range + a_.margin + b_.margin;
-  range_sq_max_ = Up(reach * reach * (1.0 + 1e-5));
-  const double close = std::max(0.0, min_range - a_.margin - b_.margin);
-  range_sq_min_ = Down(close * close * (1.0 - 1e-5));
+
+  const float span = Up(std::abs(dn));
+  const float a_min = Down(min_range * cos_half_fov);
+  const float a_max = Up(max_range);
+  const float b_max = Up(max_range * sin_half_fov);
+  const double ma = a_.margin[0], mb = b_.margin[0], mg = g_.margin[0];
+  const double reach = max_range + ma + mb;
+  const double close = std::max(0.0, min_range - ma - mb);
+  Splat(span, limits_.span);
+  Splat(a_min, limits_.a_min);
+  Splat(a_max, limits_.a_max);
+  Splat(b_max, limits_.b_max);
+  Splat(Up(reach * reach * (1.0 + 1e-5)), limits_.range_sq_max);
+  Splat(Down(close * close * (1.0 - 1e-5)), limits_.range_sq_min);
+  Splat(Down(-mg), limits_.g_lo);
+  Splat(Up(span + mg), limits_.g_hi);
+  Splat(Down(a_min - ma), limits_.a_lo);
+  Splat(Up(a_max + ma), limits_.a_hi);
+  Splat(Down(-b_max - mb), limits_.b_lo);
+  Splat(Up(b_max + mb), limits_.b_hi);
 }
 
-unsigned SweptFanFilter::ChildMask(const NodeIndex::Children& c) const {
-  const F4 cx = Load(c.cx), cy = Load(c.cy), cz = Load(c.cz);
-  const F4 kx = Load(c.kx), ky = Load(c.ky), kz = Load(c.kz);
-  auto value = [&](const Form& f) {
-    return f.v[0] * cx + f.v[1] * cy + f.v[2] * cz - f.offset;
-  };
-  auto radius = [&](const Form& f) {
-    return f.abs_v[0] * kx + f.abs_v[1] * ky + f.abs_v[2] * kz + f.margin;
-  };
-  const F4 g = value(g_), gr = radius(g_);
-  M4 ok = (g + gr >= 0.0f) & (g - gr <= span_);
-  const F4 a = value(a_), ar = radius(a_);
-  ok &= (a + ar >= a_min_) & (a - ar <= a_max_);
-  const F4 b = value(b_), br = radius(b_);
-  ok &= (b - br <= b_max_) & (b + br >= -b_max_);
-  ok &= value(w1_) - radius(w1_) <= 0.0f;
-  ok &= value(w2_) - radius(w2_) <= 0.0f;
-  // The box's (a, b) rectangle must come within max range of the apex.
-  const F4 zero = {0.0f, 0.0f, 0.0f, 0.0f};
-  const F4 qa = Max(a - ar, zero);
-  const F4 qb = Max(Max(b - br, -b - br), zero);
-  ok &= qa * qa + qb * qb <= range_sq_max_;
-  return Bits(ok);
-}
+namespace {
 
-unsigned SweptFanFilter::BlockMask(const float* x, const float* y,
-                                   const float* z) const {
-  const F4 px = Load(x), py = Load(y), pz = Load(z);
-  auto value = [&](const Form& f) {
-    return f.v[0] * px + f.v[1] * py + f.v[2] * pz - f.offset;
-  };
-  const F4 g = value(g_);
-  M4 ok = (g >= -g_.margin) & (g <= span_ + g_.margin);
-  const F4 a = value(a_);
-  ok &= (a >= a_min_ - a_.margin) & (a <= a_max_ + a_.margin);
-  const F4 b = value(b_);
-  ok &= (b <= b_max_ + b_.margin) & (b >= -b_max_ - b_.margin);
-  ok &= value(w1_) <= w1_.margin;
-  ok &= value(w2_) <= w2_.margin;
-  const F4 range_sq = a * a + b * b;
-  ok &= (range_sq <= range_sq_max_) & (range_sq >= range_sq_min_);
-  return Bits(ok);
+// The tests themselves, inlined into the walk.
+struct Tests {
+  template <class Form>
+  static F4 Value(const Form& f, F4 x, F4 y, F4 z) {
+    return Load(f.v[0]) * x + Load(f.v[1]) * y + Load(f.v[2]) * z -
+           Load(f.offset);
+  }
+  template <class Form>
+  static F4 Radius(const Form& f, F4 x, F4 y, F4 z) {
+    return Load(f.abs_v[0]) * x + Load(f.abs_v[1]) * y +
+           Load(f.abs_v[2]) * z + Load(f.margin);
+  }
+
+  template <class Filter, class Limits>
+  static unsigned Children(const Filter& s, const Limits& lim,
+                           const NodeIndex::Children& c) {
+    const F4 cx = Load(c.cx), cy = Load(c.cy), cz = Load(c.cz);
+    const F4 kx = Load(c.kx), ky = Load(c.ky), kz = Load(c.kz);
+    const F4 g = Value(s.g, cx, cy, cz), gr = Radius(s.g, kx, ky, kz);
+    M4 ok = (g + gr >= 0.0f) & (g - gr <= Load(lim.span));
+    const F4 a = Value(s.a, cx, cy, cz), ar = Radius(s.a, kx, ky, kz);
+    ok &= (a + ar >= Load(lim.a_min)) & (a - ar <= Load(lim.a_max));
+    const F4 b = Value(s.b, cx, cy, cz), br = Radius(s.b, kx, ky, kz);
+    const F4 b_max = Load(lim.b_max);
+    ok &= (b - br <= b_max) & (b + br >= -b_max);
+    ok &= Value(s.w1, cx, cy, cz) - Radius(s.w1, kx, ky, kz) <= 0.0f;
+    ok &= Value(s.w2, cx, cy, cz) - Radius(s.w2, kx, ky, kz) <= 0.0f;
+    // The box's (a, b) rectangle must come within max range of the apex.
+    const F4 zero = {0.0f, 0.0f, 0.0f, 0.0f};
+    const F4 qa = Max(a - ar, zero);
+    const F4 qb = Max(Max(b - br, -b - br), zero);
+    ok &= qa * qa + qb * qb <= Load(lim.range_sq_max);
+    return Bits(ok);
+  }
+
+  template <class Filter, class Limits>
+  static unsigned Points(const Filter& s, const Limits& lim, const float* x,
+                         const float* y, const float* z) {
+    const F4 px = Load(x), py = Load(y), pz = Load(z);
+    const F4 g = Value(s.g, px, py, pz);
+    M4 ok = (g >= Load(lim.g_lo)) & (g <= Load(lim.g_hi));
+    const F4 a = Value(s.a, px, py, pz);
+    ok &= (a >= Load(lim.a_lo)) & (a <= Load(lim.a_hi));
+    const F4 b = Value(s.b, px, py, pz);
+    ok &= (b >= Load(lim.b_lo)) & (b <= Load(lim.b_hi));
+    ok &= Value(s.w1, px, py, pz) <= Load(s.w1.margin);
+    ok &= Value(s.w2, px, py, pz) <= Load(s.w2.margin);
+    const F4 range_sq = a * a + b * b;
+    ok &= (range_sq <= Load(lim.range_sq_max)) &
+          (range_sq >= Load(lim.range_sq_min));
+    return Bits(ok);
+  }
+};
+
+}  // namespace
+
+// The forms by name, for Tests (which sees no private members).
+struct SweptFanFilter::Forms {
+  const Form &g, &a, &b, &w1, &w2;
+};
+
+int64_t SweptFanFilter::Collect(std::vector<Candidate>* out) const {
+  const Forms forms{g_, a_, b_, w1_, w2_};
+  int64_t tested = 0;
+  index_.VisitWide(
+      [&](const NodeIndex::Children& children) {
+        return Tests::Children(forms, limits_, children);
+      },
+      [&](const NodeIndex::LeafPoints& leaf) {
+        for (int32_t b = 0; b < leaf.num_blocks; ++b) {
+          const NodeIndex::Block& block = leaf.blocks[b];
+          unsigned mask = Tests::Points(forms, limits_, block.x, block.y, block.z);
+          const int32_t rest = leaf.count - b * NodeIndex::kBlock;
+          if (rest < NodeIndex::kBlock) mask &= (1u << rest) - 1u;
+          for (; mask != 0; mask &= mask - 1) {
+            const int j = __builtin_ctz(mask);
+            const Vec3* position = leaf.points + b * NodeIndex::kBlock + j;
+            __builtin_prefetch(position);
+            out->push_back({block.id[j], position});
+          }
+        }
+        tested += leaf.count;
+      });
+  return tested;
 }
 
 }  // namespace coverwalk

@@ -24,6 +24,9 @@
 // prunes; the caller tests the survivors exactly.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "core/geometry.h"
 #include "core/node_index.h"
 
@@ -33,37 +36,50 @@ class SweptFanFilter {
  public:
   // `forward`, `lateral`, `normal`: the fan frame; `cos_half_fov`,
   // `sin_half_fov`: of half the field of view; requires normal.dp != 0.
+  // Keeps a reference to `index`.
   SweptFanFilter(const Vec3& forward, const Vec3& lateral, const Vec3& normal,
                  const Vec3& start, const Vec3& move, double min_range,
                  double max_range, double cos_half_fov, double sin_half_fov,
                  const NodeIndex& index);
 
-  // Bit j set: child j of `children` may hold a point of the swept volume.
-  unsigned ChildMask(const NodeIndex::Children& children) const;
-  // Bit j set: point j of the block of NodeIndex::kBlock points at x, y, z
-  // may lie in the swept volume.
-  unsigned BlockMask(const float* x, const float* y, const float* z) const;
+  // A leaf point that passed: its id and exact position (in the index).
+  struct Candidate {
+    int32_t id;
+    const Vec3* position;
+  };
+  // Walks the index and appends every point that may lie in the swept
+  // volume to `out` (tree order; their exact positions are prefetched).
+  // Returns the number of leaf points tested.
+  int64_t Collect(std::vector<Candidate>* out) const;
 
  private:
   // One linear coordinate V.(s - p_u) in single precision: V, |V| and
-  // V.(p_u - origin); `margin` bounds its rounding error.
-  struct Form {
-    float v[3];
-    float abs_v[3];
-    float offset;
-    float margin;
+  // V.(p_u - origin), each repeated in four lanes; `margin` bounds its
+  // rounding error.
+  struct alignas(16) Form {
+    float v[3][4];
+    float abs_v[3][4];
+    float offset[4];
+    float margin[4];
   };
   // `start_rel` = p_u - origin; `bound` = max |coordinate| of the index's
   // float data; `extra` = other magnitudes the comparisons meet.
   static Form MakeForm(const Vec3& v, const Vec3& start_rel, double bound,
                        double extra);
+  struct Forms;
 
+  const NodeIndex& index_;
   Form g_, a_, b_;   // crossing depth, along and across the fan
   Form w1_, w2_;     // wedge sides: -sin(h) a +- cos(h) b <= 0
-  float span_;       // |dn|
-  float a_min_, a_max_, b_max_;  // the wedge's bounding box
-  float range_sq_max_;           // (max_range + margins)^2, rounded up
-  float range_sq_min_;           // (min_range - margins)^2, rounded down
+  // Thresholds, each in four lanes: g_lo ... b_hi are for points (with the
+  // margins folded in), the others for boxes.
+  struct alignas(16) Limits {
+    float span[4];                   // |dn|
+    float a_min[4], a_max[4], b_max[4];  // the wedge's bounding box
+    float range_sq_max[4];           // (max_range + margins)^2, rounded up
+    float range_sq_min[4];           // (min_range - margins)^2, rounded down
+    float g_lo[4], g_hi[4], a_lo[4], a_hi[4], b_lo[4], b_hi[4];
+  } limits_;
 };
 
 }  // namespace coverwalk

@@ -206,10 +206,10 @@ TEST(SonarModel, CountsCandidatesRaysAndObservations) {
       f.sonar().ObserveArc(At(0, 0, 0, 0), At(10, 0, 0, kDown), &stats);
   EXPECT_TRUE(seen.empty());
   EXPECT_EQ(stats.arcs, 1);
-  // The tree prunes the far cluster but for at most the one leaf (16
-  // nodes, NodeIndex's default) that shares bounds with the near nodes.
+  // The tree prunes the far cluster but for at most the one leaf
+  // (NodeIndex's default size) that shares bounds with the near nodes.
   EXPECT_GE(stats.candidates, 2);
-  EXPECT_LE(stats.candidates, 2 + 16);
+  EXPECT_LE(stats.candidates, 2 + NodeIndex::kDefaultLeafSize);
   EXPECT_EQ(stats.in_fan, 1);      // node 1 is outside the field of view
   EXPECT_EQ(stats.rays, 1);
   EXPECT_EQ(stats.observed, 0);    // and the plate hides node 0
