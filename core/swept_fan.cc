@@ -87,8 +87,6 @@ SweptFanFilter::SweptFanFilter(const Vec3& forward, const Vec3& lateral,
   g_ = MakeForm(g, start_rel, bound, extra);
   a_ = MakeForm(a, start_rel, bound, extra);
   b_ = MakeForm(b, start_rel, bound, extra);
-  w1_ = MakeForm(-sin_half_fov * a + cos_half_fov * b, start_rel, bound, extra);
-  w2_ = MakeForm(-sin_half_fov * a - cos_half_fov * b, start_rel, bound, extra);
 
   const float span = Up(std::abs(dn));
   const float a_min = Down(min_range * cos_half_fov);
@@ -109,6 +107,11 @@ SweptFanFilter::SweptFanFilter(const Vec3& forward, const Vec3& lateral,
   Splat(Up(a_max + ma), limits_.a_hi);
   Splat(Down(-b_max - mb), limits_.b_lo);
   Splat(Up(b_max + mb), limits_.b_hi);
+  Splat(static_cast<float>(sin_half_fov), limits_.sin_h);
+  Splat(static_cast<float>(cos_half_fov), limits_.cos_h);
+  // A point's wedge-side values -sin(h) a +- cos(h) b are off by at most
+  // sin(h) ma + cos(h) mb plus their own rounding, well within ma + mb.
+  Splat(Up(ma + mb), limits_.w_slack);
 }
 
 namespace {
@@ -138,8 +141,11 @@ struct Tests {
     const F4 b = Value(s.b, cx, cy, cz), br = Radius(s.b, kx, ky, kz);
     const F4 b_max = Load(lim.b_max);
     ok &= (b - br <= b_max) & (b + br >= -b_max);
-    ok &= Value(s.w1, cx, cy, cz) - Radius(s.w1, kx, ky, kz) <= 0.0f;
-    ok &= Value(s.w2, cx, cy, cz) - Radius(s.w2, kx, ky, kz) <= 0.0f;
+    // Wedge sides -sin(h) a +- cos(h) b <= 0 somewhere on the box's (a, b)
+    // rectangle (ar, br include the margins).
+    const F4 sin_h = Load(lim.sin_h), cos_h = Load(lim.cos_h);
+    const F4 a_far = -sin_h * (a + ar);
+    ok &= (a_far + cos_h * (b - br) <= 0.0f) & (a_far - cos_h * (b + br) <= 0.0f);
     // The box's (a, b) rectangle must come within max range of the apex.
     const F4 zero = {0.0f, 0.0f, 0.0f, 0.0f};
     const F4 qa = Max(a - ar, zero);
@@ -158,8 +164,9 @@ struct Tests {
     ok &= (a >= Load(lim.a_lo)) & (a <= Load(lim.a_hi));
     const F4 b = Value(s.b, px, py, pz);
     ok &= (b >= Load(lim.b_lo)) & (b <= Load(lim.b_hi));
-    ok &= Value(s.w1, px, py, pz) <= Load(s.w1.margin);
-    ok &= Value(s.w2, px, py, pz) <= Load(s.w2.margin);
+    const F4 a_side = -Load(lim.sin_h) * a, b_side = Load(lim.cos_h) * b;
+    const F4 w_slack = Load(lim.w_slack);
+    ok &= (a_side + b_side <= w_slack) & (a_side - b_side <= w_slack);
     const F4 range_sq = a * a + b * b;
     ok &= (range_sq <= Load(lim.range_sq_max)) &
           (range_sq >= Load(lim.range_sq_min));
@@ -171,29 +178,38 @@ struct Tests {
 
 // The forms by name, for Tests (which sees no private members).
 struct SweptFanFilter::Forms {
-  const Form &g, &a, &b, &w1, &w2;
+  const Form &g, &a, &b;
 };
 
 int64_t SweptFanFilter::Collect(std::vector<Candidate>* out) const {
-  const Forms forms{g_, a_, b_, w1_, w2_};
+  const Forms forms{g_, a_, b_};
   int64_t tested = 0;
   index_.VisitWide(
       [&](const NodeIndex::Children& children) {
         return Tests::Children(forms, limits_, children);
       },
       [&](const NodeIndex::LeafPoints& leaf) {
+        // Branch-free compaction: every lane is written, the kept ones
+        // advance the end.
+        size_t n = out->size();
+        out->resize(n + static_cast<size_t>(leaf.num_blocks) * NodeIndex::kBlock);
+        Candidate* slots = out->data();
         for (int32_t b = 0; b < leaf.num_blocks; ++b) {
           const NodeIndex::Block& block = leaf.blocks[b];
           unsigned mask = Tests::Points(forms, limits_, block.x, block.y, block.z);
           const int32_t rest = leaf.count - b * NodeIndex::kBlock;
           if (rest < NodeIndex::kBlock) mask &= (1u << rest) - 1u;
-          for (; mask != 0; mask &= mask - 1) {
-            const int j = __builtin_ctz(mask);
-            const Vec3* position = leaf.points + b * NodeIndex::kBlock + j;
-            __builtin_prefetch(position);
-            out->push_back({block.id[j], position});
+          const Vec3* positions = leaf.points + b * NodeIndex::kBlock;
+          if (mask != 0) {
+            __builtin_prefetch(positions);
+            __builtin_prefetch(reinterpret_cast<const char*>(positions) + 64);
+          }
+          for (int j = 0; j < NodeIndex::kBlock; ++j) {
+            slots[n] = {block.id[j], positions + j};
+            n += (mask >> j) & 1u;
           }
         }
+        out->resize(n);
         tested += leaf.count;
       });
   return tested;

@@ -70,7 +70,6 @@ class SweptFanFilter {
 
   const NodeIndex& index_;
   Form g_, a_, b_;   // crossing depth, along and across the fan
-  Form w1_, w2_;     // wedge sides: -sin(h) a +- cos(h) b <= 0
   // Thresholds, each in four lanes: g_lo ... b_hi are for points (with the
   // margins folded in), the others for boxes.
   struct alignas(16) Limits {
@@ -79,6 +78,8 @@ class SweptFanFilter {
     float range_sq_max[4];           // (max_range + margins)^2, rounded up
     float range_sq_min[4];           // (min_range - margins)^2, rounded down
     float g_lo[4], g_hi[4], a_lo[4], a_hi[4], b_lo[4], b_hi[4];
+    float sin_h[4], cos_h[4];  // of half the field of view
+    float w_slack[4];          // rounding of a point's wedge-side values
   } limits_;
 };
 
