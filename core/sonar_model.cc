@@ -182,8 +182,10 @@ void SonarModel::SweptFanPoses(const Configuration& from,
   const bool parallel = std::abs(denom) <= kParallelTolerance * dp.norm();
   if (parallel && half_thickness == 0.0) return;
 
-  // The swept fan is V = {p_u + t dp + a f + b l : t in [0, 1], (a, b) in
-  // W}, W the fan's annular wedge, thickened by h/2 along n. In the fan
+  // With a beam thickness the walk uses this scalar, double-precision test
+  // of each tree child (a plane fan takes the vectorised SweptFanFilter,
+  // below). The swept fan is V = {p_u + t dp + a f + b l : t in [0, 1],
+  // (a, b) in W}, W the fan's annular wedge, thickened by h/2 along n. In the fan
   // frame (f, l, n) at p_u a point has coordinates (alpha, beta, gamma); the
   // plane at time t is gamma = t dn, and there the point sits at
   // e(t) = (alpha - t df, beta - t dl) from the apex.
