@@ -211,5 +211,29 @@ TEST(SweptFanFilter, KeepsNodesPlacedOnTheFanBoundaries) {
   }
 }
 
+TEST(SweptFanFilter, KeepsEveryNodeOfDegenerateClouds) {
+  // One point, the same point many times, and points on one line: tree
+  // boxes of zero size along some or all axes.
+  std::vector<std::vector<Vec3>> clouds;
+  clouds.push_back({Vec3(2.0, -1.0, -4.0)});
+  clouds.push_back(std::vector<Vec3>(60, Vec3(1.0 / 3.0, 2.0, -5.0)));
+  std::vector<Vec3> line;
+  for (int i = 0; i < 200; ++i) line.emplace_back(-10.0 + 0.1 * i, 0.5, -4.0);
+  clouds.push_back(line);
+  Rng rng(8);
+  for (size_t c = 0; c < clouds.size(); ++c) {
+    const Cloud cloud(clouds[c]);
+    size_t seen = 0;
+    for (int a = 0; a < 300; ++a) {
+      // Arcs above the points, sonar looking down-ish.
+      Configuration from{rng.InBox(Vec3(-10, -6, -1), Vec3(10, 6, 4)), 0.0};
+      Configuration to{from.position + rng.Uniform(0.5, 8.0) * rng.Direction(),
+                       rng.Uniform(-kPi / 2, 0.0)};
+      seen += ExpectSameAsExhaustive(cloud, from, to, "degenerate cloud", a);
+    }
+    EXPECT_GT(seen, 0u) << "cloud " << c;
+  }
+}
+
 }  // namespace
 }  // namespace coverwalk
