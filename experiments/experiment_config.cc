@@ -129,6 +129,8 @@ void ReadSolver(ConfigMap& root, PostmanSolverOptions* solver) {
             Range::AtLeast(0));
   map->Read("strong_branching_candidates",
             &solver->search.strong_branching_candidates, Range::AtLeast(0));
+  map->Read("restricted_search_runs", &solver->restricted_search.max_runs,
+            Range::AtLeast(0));
   map->Read("usage_cuts", &solver->connectivity.usage_cuts);
   map->Read("group_cutset_cuts", &solver->connectivity.group_cutset_cuts);
   bool log = solver->search.verbosity > 0;

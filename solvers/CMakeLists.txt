@@ -20,6 +20,7 @@ add_library(coverwalk_solvers
   connectivity_separator.cc
   postman_mip.cc
   postman_solver.cc
+  restricted_search.cc
 )
 add_library(coverwalk::solvers ALIAS coverwalk_solvers)
 target_include_directories(coverwalk_solvers PUBLIC ${PROJECT_SOURCE_DIR})

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -123,7 +125,8 @@ class ApproximateCallbacks : public BranchAndCutCallbacks {
   const PostmanHeuristicOptions& options_;
 };
 
-// Exact model: lazy connectivity cuts and rounding into covering walks.
+// Exact model: lazy connectivity cuts; rounding into covering walks and,
+// now and then, the exact model on the LP's support (restricted search).
 class ExactCallbacks : public BranchAndCutCallbacks {
  public:
   ExactCallbacks(const CoverageGraph& reduced, const PostmanMip& mip,
@@ -131,7 +134,22 @@ class ExactCallbacks : public BranchAndCutCallbacks {
       : reduced_(reduced),
         mip_(mip),
         options_(options),
-        separator_(reduced, mip, options.connectivity) {}
+        separator_(reduced, mip, options.connectivity),
+        start_(Clock::now()) {
+    restricted_ = options;
+    restricted_.search.node_limit = options.restricted_search.node_limit;
+    restricted_.search.known_lower_bound =
+        -std::numeric_limits<double>::infinity();
+    restricted_.use_approximate_incumbent = true;
+    // With Ipopt every LP costs 50-1000x what Clp's warm-started dual
+    // simplex does (BENCHMARKS.md): the runs would eat the search's time.
+    max_runs_ = options.lp == LpBackendKind::kClp
+                    ? options.restricted_search.max_runs
+                    : 0;
+  }
+
+  // The best walk known before the search (reduced arc ids).
+  void SetBestWalk(const Walk& walk) { best_ = walk; }
 
   bool CheckIntegral(std::span<const double> x, std::vector<double>* solution,
                      std::vector<LpRow>* cuts) override {
@@ -143,14 +161,43 @@ class ExactCallbacks : public BranchAndCutCallbacks {
   }
   bool Heuristic(std::span<const double> x,
                  std::vector<double>* solution) override {
-    const PostmanHeuristicResult r = RoundToCoveringWalk(
-        reduced_, x.subspan(0, static_cast<size_t>(mip_.num_arcs)),
-        options_.heuristic);
-    if (r.status != PostmanHeuristicStatus::kFound ||
-        !LeavesDepot(reduced_, r.walk)) {
-      return false;
+    const std::span<const double> arc_x =
+        x.subspan(0, static_cast<size_t>(mip_.num_arcs));
+    std::optional<Walk> found;
+    const PostmanHeuristicResult r =
+        RoundToCoveringWalk(reduced_, arc_x, options_.heuristic);
+    if (r.status == PostmanHeuristicStatus::kFound &&
+        LeavesDepot(reduced_, r.walk)) {
+      found = r.walk;
     }
-    *solution = SolutionOfArcUse(mip_, UseOfWalk(reduced_, r.walk));
+    const RestrictedSearchOptions& rs = options_.restricted_search;
+    if (runs_ < max_runs_ && calls_++ % rs.calls_between_runs == 0) {
+      std::vector<uint8_t> keep(arc_x.size(), 0);
+      for (size_t a = 0; a < arc_x.size(); ++a) {
+        keep[a] = arc_x[a] > rs.support_tolerance ? 1 : 0;
+      }
+      for (const int32_t a : best_.arcs) keep[static_cast<size_t>(a)] = 1;
+      if (found) {
+        for (const int32_t a : found->arcs) keep[static_cast<size_t>(a)] = 1;
+      }
+      // No run may outlast the search's own time limit.
+      const double remaining =
+          options_.search.time_limit_seconds - SecondsSince(start_);
+      if (keep != last_keep_ && remaining > 0.0) {  // a new neighbourhood
+        ++runs_;
+        last_keep_ = keep;
+        restricted_.search.time_limit_seconds = std::min(
+            options_.restricted_search.time_limit_seconds, remaining);
+        std::optional<Walk> w = SolveRestricted(reduced_, keep, restricted_);
+        if (w && LeavesDepot(reduced_, *w) &&
+            (!found || w->cost < found->cost)) {
+          found = std::move(w);
+        }
+      }
+    }
+    if (!found) return false;
+    if (best_.arcs.empty() || found->cost < best_.cost) best_ = *found;
+    *solution = SolutionOfArcUse(mip_, UseOfWalk(reduced_, *found));
     return true;
   }
   const ConnectivitySeparatorStats& stats() const {
@@ -162,6 +209,13 @@ class ExactCallbacks : public BranchAndCutCallbacks {
   const PostmanMip& mip_;
   const PostmanSolverOptions& options_;
   ConnectivitySeparator separator_;
+  Clock::time_point start_;          // of the search
+  PostmanSolverOptions restricted_;  // the restricted runs' options
+  Walk best_;
+  int32_t max_runs_ = 0;
+  int32_t runs_ = 0;
+  int64_t calls_ = 0;
+  std::vector<uint8_t> last_keep_;
 };
 
 // `problem` is copied: the callbacks keep referring to the PostmanMip.
@@ -220,6 +274,7 @@ bool PostmanSolverOptions::IsValid(std::string* error) const {
   if (!search.IsValid(error)) return false;
   if (!connectivity.IsValid(error)) return false;
   if (!heuristic.IsValid(error)) return false;
+  if (!restricted_search.IsValid(error)) return false;
   return true;
 }
 
@@ -334,6 +389,7 @@ PostmanSolution SolveExactPostman(const CoverageGraph& graph,
 
   BranchAndCutOptions search = options.search;
   std::vector<double> incumbent;
+  Walk incumbent_walk;
   bool have_incumbent = false;
   if (approximate != nullptr && approximate->has_walk()) {
     search.known_lower_bound =
@@ -360,11 +416,13 @@ PostmanSolution SolveExactPostman(const CoverageGraph& graph,
                          options.heuristic.improvement);
       if (LeavesDepot(prepared.reduced, walk)) {
         incumbent = SolutionOfArcUse(layout, UseOfWalk(prepared.reduced, walk));
+        incumbent_walk = walk;
         have_incumbent = true;
       }
     }
   }
   ExactCallbacks callbacks(prepared.reduced, layout, options);
+  if (have_incumbent) callbacks.SetBestWalk(incumbent_walk);
   s.search = RunSearch(layout.problem, &callbacks, options, search,
                        have_incumbent ? &incumbent : nullptr);
   s.separation = callbacks.stats();

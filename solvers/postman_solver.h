@@ -37,6 +37,7 @@
 #include "solvers/lp_backend.h"
 #include "solvers/postman_heuristics.h"
 #include "solvers/postman_presolve.h"
+#include "solvers/restricted_search.h"
 #include "solvers/walk.h"
 
 namespace coverwalk {
@@ -58,6 +59,9 @@ struct PostmanSolverOptions {
   // Exact mode: start from the approximate walk (solved first) and use its
   // IP (1) bound.
   bool use_approximate_incumbent = true;
+  // Exact mode: the exact model re-solved on the LP's support as a primal
+  // heuristic (solvers/restricted_search.h).
+  RestrictedSearchOptions restricted_search;
 
   bool IsValid(std::string* error) const;
 };

@@ -39,6 +39,7 @@ coverwalk_add_test(postman_catalogue_test solvers/postman_catalogue_test.cc)
 coverwalk_add_test(branch_and_cut_test solvers/branch_and_cut_test.cc)
 coverwalk_add_test(connectivity_separator_test solvers/connectivity_separator_test.cc)
 coverwalk_add_test(postman_solver_test solvers/postman_solver_test.cc)
+coverwalk_add_test(restricted_search_test solvers/restricted_search_test.cc)
 
 # experiments
 coverwalk_add_test(config_reader_test experiments/config_reader_test.cc)

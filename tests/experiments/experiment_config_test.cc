@@ -507,7 +507,8 @@ TEST(ExperimentConfig, SolverSectionMapsOntoPostmanSolverOptions) {
       dir,
       "solver:\n  lp: ipopt\n  time_limit: 12.5\n  relative_gap: 0.01\n"
       "  node_limit: 40\n  presolve_rows: false\n  usage_cuts: false\n"
-      "  strong_branching_candidates: 0\n  log: true\n");
+      "  strong_branching_candidates: 0\n  restricted_search_runs: 0\n"
+      "  log: true\n");
   EXPECT_EQ(config.solver.lp, LpBackendKind::kIpopt);
   EXPECT_EQ(config.solver.search.time_limit_seconds, 12.5);
   EXPECT_EQ(config.solver.search.relative_gap, 0.01);
@@ -515,6 +516,7 @@ TEST(ExperimentConfig, SolverSectionMapsOntoPostmanSolverOptions) {
   EXPECT_FALSE(config.solver.presolve_rows);
   EXPECT_FALSE(config.solver.connectivity.usage_cuts);
   EXPECT_EQ(config.solver.search.strong_branching_candidates, 0);
+  EXPECT_EQ(config.solver.restricted_search.max_runs, 0);
   EXPECT_EQ(config.solver.search.verbosity, 1);
   // --set reaches the section like any other.
   const ExperimentConfig overridden = LoadWith(dir, "", {"solver.lp=ipopt"});

@@ -1,0 +1,183 @@
+// Facts about the exact mode's restricted search (solvers/restricted_search.h):
+// the subgraph it builds, the walks it returns, and that the exact mode
+// proves the same optima with it on and off.
+#include "solvers/restricted_search.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "core/coverage_graph.h"
+#include "solvers/cbc_reference.h"
+#include "solvers/postman_solver.h"
+#include "solvers/walk.h"
+#include "tests/solvers/postman_catalogue.h"
+#include "tests/test_support.h"
+
+namespace coverwalk {
+namespace {
+
+using test::Contains;
+using test::RandomInstanceOptions;
+using test::RandomPostmanInstance;
+
+RandomInstanceOptions Small() {
+  RandomInstanceOptions options;
+  options.max_nodes = 16;  // CBC's compact flow model stays fast
+  return options;
+}
+
+// A closed walk at the depot with consecutive arcs meeting.
+bool ClosedAtDepot(const CoverageGraph& g, const Walk& walk) {
+  if (walk.arcs.empty()) return false;
+  if (g.arcs[static_cast<size_t>(walk.arcs.front())].tail != g.depot) {
+    return false;
+  }
+  for (size_t i = 0; i + 1 < walk.arcs.size(); ++i) {
+    if (g.arcs[static_cast<size_t>(walk.arcs[i])].head !=
+        g.arcs[static_cast<size_t>(walk.arcs[i + 1])].tail) {
+      return false;
+    }
+  }
+  return g.arcs[static_cast<size_t>(walk.arcs.back())].head == g.depot;
+}
+
+TEST(ArcSubgraph, KeepsExactlyTheFlaggedArcsWithTheirCostsAndObservations) {
+  const CoverageGraph g = RandomPostmanInstance(3, Small());
+  std::vector<uint8_t> keep(static_cast<size_t>(g.num_arcs()), 0);
+  for (int32_t a = 0; a < g.num_arcs(); a += 2) keep[static_cast<size_t>(a)] = 1;
+  std::vector<int32_t> arc_of;
+  const CoverageGraph sub = ArcSubgraph(g, keep, &arc_of);
+  EXPECT_EQ(sub.num_nodes(), g.num_nodes());
+  EXPECT_EQ(sub.depot, g.depot);
+  EXPECT_EQ(sub.num_targets, g.num_targets);
+  ASSERT_EQ(sub.num_arcs(), (g.num_arcs() + 1) / 2);
+  ASSERT_EQ(arc_of.size(), static_cast<size_t>(sub.num_arcs()));
+  for (int32_t b = 0; b < sub.num_arcs(); ++b) {
+    const int32_t a = arc_of[static_cast<size_t>(b)];
+    EXPECT_EQ(a, 2 * b);
+    EXPECT_EQ(sub.arcs[static_cast<size_t>(b)].tail, g.arcs[static_cast<size_t>(a)].tail);
+    EXPECT_EQ(sub.arcs[static_cast<size_t>(b)].head, g.arcs[static_cast<size_t>(a)].head);
+    EXPECT_EQ(sub.arcs[static_cast<size_t>(b)].cost, g.arcs[static_cast<size_t>(a)].cost);
+    EXPECT_EQ(sub.arcs[static_cast<size_t>(b)].yaw, g.arcs[static_cast<size_t>(a)].yaw);
+    const auto seen_sub = sub.Observations(b);
+    const auto seen = g.Observations(a);
+    EXPECT_EQ(std::vector<int32_t>(seen_sub.begin(), seen_sub.end()),
+              std::vector<int32_t>(seen.begin(), seen.end()));
+  }
+  EXPECT_NO_THROW(sub.Validate("subgraph"));
+}
+
+TEST(SolveRestricted, WithEveryArcKeptFindsTheExactOptimum) {
+  PostmanSolverOptions options;
+  options.search.node_limit = 1000000;
+  options.search.time_limit_seconds = 60.0;
+  for (uint64_t seed : {1u, 2u, 4u, 7u, 9u}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const CoverageGraph g = RandomPostmanInstance(seed, Small());
+    const CbcReferenceResult ref = SolveConnectedPostmanWithCbc(g);
+    ASSERT_EQ(ref.status, CbcReferenceStatus::kOptimal) << ref.message;
+    const std::vector<uint8_t> all(static_cast<size_t>(g.num_arcs()), 1);
+    const std::optional<Walk> walk = SolveRestricted(g, all, options);
+    ASSERT_TRUE(walk.has_value());
+    EXPECT_TRUE(ClosedAtDepot(g, *walk));
+    EXPECT_TRUE(CoversAllObservable(g, *walk));
+    EXPECT_NEAR(walk->cost, ref.objective, 1e-6 * ref.objective);
+    EXPECT_NEAR(walk->cost, WalkCost(g, walk->arcs), 1e-9 * walk->cost);
+  }
+}
+
+TEST(SolveRestricted, WalksOnRandomArcSubsetsAreCoveringWalksOfTheWholeGraph) {
+  PostmanSolverOptions options;
+  int found = 0;
+  for (uint64_t seed = 1; seed <= 12; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const CoverageGraph g = RandomPostmanInstance(seed, Small());
+    const CbcReferenceResult ref = SolveConnectedPostmanWithCbc(g);
+    ASSERT_EQ(ref.status, CbcReferenceStatus::kOptimal) << ref.message;
+    std::mt19937_64 rng(seed);
+    for (int trial = 0; trial < 4; ++trial) {
+      std::vector<uint8_t> keep(static_cast<size_t>(g.num_arcs()));
+      for (uint8_t& k : keep) k = (rng() % 20) < 17 ? 1 : 0;
+      const std::optional<Walk> walk = SolveRestricted(g, keep, options);
+      if (!walk) continue;
+      ++found;
+      EXPECT_TRUE(ClosedAtDepot(g, *walk));
+      EXPECT_TRUE(CoversAllObservable(g, *walk));
+      for (const int32_t a : walk->arcs) {
+        EXPECT_EQ(keep[static_cast<size_t>(a)], 1) << "arc " << a;
+      }
+      // A restriction can only cost more than the whole graph's optimum.
+      EXPECT_GE(walk->cost, ref.objective * (1.0 - 1e-9));
+    }
+  }
+  EXPECT_GE(found, 15);  // the subsets often still admit a covering walk
+}
+
+TEST(SolveRestricted, GivesNothingWhenTheKeptArcsMissATarget) {
+  const CoverageGraph g = RandomPostmanInstance(5, Small());
+  // Drop every arc that observes the first observed target.
+  const int32_t target = g.observation_ids.front();
+  std::vector<uint8_t> keep(static_cast<size_t>(g.num_arcs()), 1);
+  for (int32_t a = 0; a < g.num_arcs(); ++a) {
+    for (const int32_t t : g.Observations(a)) {
+      if (t == target) keep[static_cast<size_t>(a)] = 0;
+    }
+  }
+  EXPECT_FALSE(SolveRestricted(g, keep, PostmanSolverOptions()).has_value());
+}
+
+TEST(RestrictedSearch, ExactModeProvesTheSameOptimaWithTheSearchOnAndOff) {
+  int compared = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    const CoverageGraph g = RandomPostmanInstance(seed, Small());
+    PostmanSolverOptions on;
+    PostmanSolverOptions off;
+    off.restricted_search.max_runs = 0;
+    const PostmanSolution with = SolveExactPostman(g, on);
+    const PostmanSolution without = SolveExactPostman(g, off);
+    ASSERT_EQ(with.status, PostmanStatus::kOptimal) << with.FullReport();
+    ASSERT_EQ(without.status, PostmanStatus::kOptimal) << without.FullReport();
+    EXPECT_NEAR(with.cost, without.cost, 1e-6 * without.cost);
+    ++compared;
+  }
+  EXPECT_EQ(compared, 20);
+}
+
+TEST(RestrictedSearchOptions, NamesTheFieldOfAnInvalidValue) {
+  std::string error;
+  EXPECT_TRUE(RestrictedSearchOptions().IsValid(&error)) << error;
+  RestrictedSearchOptions options;
+  options.max_runs = -1;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_TRUE(Contains(error, "max_runs")) << error;
+  options = RestrictedSearchOptions();
+  options.calls_between_runs = 0;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_TRUE(Contains(error, "calls_between_runs")) << error;
+  options = RestrictedSearchOptions();
+  options.node_limit = 0;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_TRUE(Contains(error, "node_limit")) << error;
+  options = RestrictedSearchOptions();
+  options.time_limit_seconds = 0.0;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_TRUE(Contains(error, "time_limit_seconds")) << error;
+  options = RestrictedSearchOptions();
+  options.support_tolerance = 1.0;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_TRUE(Contains(error, "support_tolerance")) << error;
+  // And through the solver's options.
+  PostmanSolverOptions solver;
+  solver.restricted_search.max_runs = -2;
+  EXPECT_FALSE(solver.IsValid(&error));
+  EXPECT_TRUE(Contains(error, "restricted_search.max_runs")) << error;
+}
+
+}  // namespace
+}  // namespace coverwalk
