@@ -545,6 +545,31 @@ int32_t CoverageGraph::CountObservedTargets() const {
   return count;
 }
 
+CoverageGraph ArcSubgraph(const CoverageGraph& graph,
+                          const std::vector<uint8_t>& keep,
+                          std::vector<int32_t>* arc_of) {
+  CW_CHECK(keep.size() == graph.arcs.size(),
+           "ArcSubgraph: one keep flag per arc");
+  CoverageGraph sub;
+  sub.nodes = graph.nodes;
+  sub.depot = graph.depot;
+  sub.num_targets = graph.num_targets;
+  sub.unobservable = graph.unobservable;
+  sub.metadata = graph.metadata;
+  if (arc_of != nullptr) arc_of->clear();
+  for (int32_t a = 0; a < graph.num_arcs(); ++a) {
+    if (!keep[static_cast<std::size_t>(a)]) continue;
+    sub.arcs.push_back(graph.arcs[static_cast<std::size_t>(a)]);
+    const std::span<const int32_t> seen = graph.Observations(a);
+    sub.observation_ids.insert(sub.observation_ids.end(), seen.begin(),
+                               seen.end());
+    sub.observation_offsets.push_back(
+        static_cast<int64_t>(sub.observation_ids.size()));
+    if (arc_of != nullptr) arc_of->push_back(a);
+  }
+  return sub;
+}
+
 void CoverageGraph::Validate(const std::string& context) const {
   constexpr auto kMaxIndex =
       static_cast<std::size_t>(std::numeric_limits<int32_t>::max());

@@ -109,6 +109,14 @@ class CoverageGraph {
 // Validate. Two saves to the same path from one process at the same time
 // are not supported (they share the temporary name). The file is not
 // fsync'ed: the rename is atomic for readers, not durable against power loss.
+// The subgraph of `graph` with the arcs a where keep[a] != 0 (in order):
+// the same nodes, depot, targets, unobservable list and metadata. arc_of
+// (may be null) receives, per arc of the subgraph, the arc of `graph` it
+// copies. keep must have one flag per arc (CW_CHECK).
+CoverageGraph ArcSubgraph(const CoverageGraph& graph,
+                          const std::vector<uint8_t>& keep,
+                          std::vector<int32_t>* arc_of);
+
 void SaveCoverageGraph(const CoverageGraph& graph, const std::string& path);
 CoverageGraph LoadCoverageGraph(const std::string& path);
 

@@ -14,25 +14,7 @@ CoverageGraph ReducedPostmanGraph(const CoverageGraph& graph,
                                   std::vector<int32_t>* original_arc) {
   CW_CHECK(presolve.arc_usable.size() == graph.arcs.size(),
            "ReducedPostmanGraph: presolve of another graph");
-  CoverageGraph reduced;
-  reduced.nodes = graph.nodes;
-  reduced.depot = graph.depot;
-  reduced.num_targets = graph.num_targets;
-  reduced.unobservable = graph.unobservable;
-  reduced.metadata = graph.metadata;
-  reduced.observation_offsets = {0};
-  if (original_arc != nullptr) original_arc->clear();
-  for (int32_t a = 0; a < graph.num_arcs(); ++a) {
-    if (!presolve.arc_usable[static_cast<size_t>(a)]) continue;
-    reduced.arcs.push_back(graph.arcs[static_cast<size_t>(a)]);
-    const std::span<const int32_t> seen = graph.Observations(a);
-    reduced.observation_ids.insert(reduced.observation_ids.end(), seen.begin(),
-                                   seen.end());
-    reduced.observation_offsets.push_back(
-        static_cast<int64_t>(reduced.observation_ids.size()));
-    if (original_arc != nullptr) original_arc->push_back(a);
-  }
-  return reduced;
+  return ArcSubgraph(graph, presolve.arc_usable, original_arc);
 }
 
 namespace {

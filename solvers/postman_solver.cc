@@ -55,16 +55,6 @@ Prepared Prepare(const CoverageGraph& graph,
   return p;
 }
 
-Walk ToOriginal(const Walk& walk, const std::vector<int32_t>& original_arc) {
-  Walk out;
-  out.cost = walk.cost;
-  out.arcs.reserve(walk.arcs.size());
-  for (const int32_t a : walk.arcs) {
-    out.arcs.push_back(original_arc[static_cast<size_t>(a)]);
-  }
-  return out;
-}
-
 std::vector<int32_t> UseOfWalk(const CoverageGraph& graph, const Walk& walk) {
   std::vector<int32_t> use(static_cast<size_t>(graph.num_arcs()), 0);
   for (const int32_t a : walk.arcs) ++use[static_cast<size_t>(a)];
@@ -354,7 +344,7 @@ PostmanSolution SolveApproximatePostman(const CoverageGraph& graph,
   // component, so Algorithm 5 always reaches every subtour.
   CW_CHECK(joined.status == ConnectSubtoursStatus::kConnected,
            joined.message.c_str());
-  s.walk = ToOriginal(joined.walk, prepared.original_arc);
+  s.walk = MapWalkArcs(joined.walk, prepared.original_arc);
   s.subtours = static_cast<int32_t>(subtours.size());
   s.subtour_steps = joined.subtour_steps;
   s.subtour_cost = joined.subtour_cost;
@@ -433,7 +423,7 @@ PostmanSolution SolveExactPostman(const CoverageGraph& graph,
     const std::vector<int32_t> use =
         ArcUseOfSolution(layout, s.search.solution);
     const Walk walk = ExtractWalk(prepared.reduced, use);
-    s.walk = ToOriginal(walk, prepared.original_arc);
+    s.walk = MapWalkArcs(walk, prepared.original_arc);
     s.subtours = 1;
     s.subtour_steps = static_cast<int64_t>(s.walk.arcs.size());
     s.subtour_cost = s.walk.cost;

@@ -34,14 +34,7 @@ struct RestrictedSearchOptions {
   bool IsValid(std::string* error) const;
 };
 
-// The subgraph of `graph` with the arcs a where keep[a] != 0: the same
-// nodes, depot and targets; (*arc_of)[b] is the arc of `graph` that arc b of
-// the subgraph copies.
-CoverageGraph ArcSubgraph(const CoverageGraph& graph,
-                          const std::vector<uint8_t>& keep,
-                          std::vector<int32_t>* arc_of);
-
-// The exact model on ArcSubgraph(graph, keep) under `options` (its limits;
+// The exact model on ArcSubgraph(graph, keep) (core/coverage_graph.h) under `options` (its limits;
 // its own restricted search is switched off). Returns the walk in `graph`'s
 // arc ids when the run found one that covers every target some arc of
 // `graph` observes; nullopt otherwise.

@@ -189,6 +189,16 @@ std::vector<std::vector<int32_t>> SplitSubtours(
   return subtours;
 }
 
+Walk MapWalkArcs(const Walk& walk, const std::vector<int32_t>& arc_of) {
+  Walk out;
+  out.cost = walk.cost;
+  out.arcs.reserve(walk.arcs.size());
+  for (const int32_t a : walk.arcs) {
+    out.arcs.push_back(arc_of[static_cast<size_t>(a)]);
+  }
+  return out;
+}
+
 Walk ExtractWalk(const CoverageGraph& graph, const std::vector<int32_t>& use) {
   CheckBalanced(graph, use);
   if (graph.depot < 0 || graph.depot >= graph.num_nodes()) {

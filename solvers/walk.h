@@ -41,6 +41,11 @@ struct Walk {
   double cost = 0.0;  // m, sum of the arcs' costs
 };
 
+// `walk` with every arc a replaced by arc_of[a] (a walk of a subgraph in
+// the ids of the graph it was cut from: ArcSubgraph, ReducedPostmanGraph);
+// the cost is kept.
+Walk MapWalkArcs(const Walk& walk, const std::vector<int32_t>& arc_of);
+
 // Sum of the costs of `arcs` (InputError for an arc id out of range).
 double WalkCost(const CoverageGraph& graph, const std::vector<int32_t>& arcs);
 
