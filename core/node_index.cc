@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "core/check.h"
+#include "core/float_bounds.h"
 
 namespace coverwalk {
 
@@ -17,19 +18,6 @@ struct NodeIndex::BinaryNode {
   int32_t left = -1, right = -1;  // left < 0 marks a leaf
   bool leaf() const { return left < 0; }
 };
-
-namespace {
-
-// The float nearest to x in the direction of +infinity.
-float RoundUp(double x) {
-  float f = static_cast<float>(x);
-  if (static_cast<double>(f) < x) {
-    f = std::nextafter(f, std::numeric_limits<float>::infinity());
-  }
-  return f;
-}
-
-}  // namespace
 
 NodeIndex::NodeIndex(std::vector<Vec3> points, int leaf_size)
     : points_(std::move(points)) {
@@ -166,7 +154,8 @@ void NodeIndex::SetChild(Children* children, int slot, const BinaryNode& node,
     const double lo = node.box.min[axis] - origin_[axis];
     const double hi = node.box.max[axis] - origin_[axis];
     const double cf = static_cast<double>(c[axis]);
-    k[axis] = RoundUp(std::max(hi - cf, cf - lo) * (1.0 + 1e-12) + 1e-30);
+    k[axis] =
+        FloatAtLeast(std::max(hi - cf, cf - lo) * (1.0 + 1e-12) + 1e-30);
   }
   children->cx[slot] = c[0];
   children->cy[slot] = c[1];

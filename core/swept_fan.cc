@@ -8,6 +8,8 @@
 #include <xmmintrin.h>
 #endif
 
+#include "core/float_bounds.h"
+
 namespace coverwalk {
 namespace {
 
@@ -35,13 +37,6 @@ inline unsigned Bits(M4 m) {
 #endif
 }
 
-// A float >= x (<= x): x moved outwards by 2^-20 of itself before the
-// conversion, which rounds by at most 2^-24 of it (no libm call).
-float Up(double x) { return static_cast<float>(x + std::abs(x) * 0x1.0p-20); }
-float Down(double x) {
-  return static_cast<float>(x - std::abs(x) * 0x1.0p-20);
-}
-
 void Splat(float value, float lanes[4]) {
   for (int i = 0; i < 4; ++i) lanes[i] = value;
 }
@@ -63,7 +58,7 @@ SweptFanFilter::Form SweptFanFilter::MakeForm(const Vec3& v,
   }
   Splat(static_cast<float>(v.dot(start_rel)), form.offset);
   const double l1 = v.cwiseAbs().sum();
-  Splat(Up(kMarginUlps *
+  Splat(FloatAtLeast(kMarginUlps *
            (l1 * (bound + start_rel.cwiseAbs().maxCoeff()) + extra)),
         form.margin);
   return form;
@@ -88,10 +83,10 @@ SweptFanFilter::SweptFanFilter(const Vec3& forward, const Vec3& lateral,
   a_ = MakeForm(a, start_rel, bound, extra);
   b_ = MakeForm(b, start_rel, bound, extra);
 
-  const float span = Up(std::abs(dn));
-  const float a_min = Down(min_range * cos_half_fov);
-  const float a_max = Up(max_range);
-  const float b_max = Up(max_range * sin_half_fov);
+  const float span = FloatAtLeast(std::abs(dn));
+  const float a_min = FloatAtMost(min_range * cos_half_fov);
+  const float a_max = FloatAtLeast(max_range);
+  const float b_max = FloatAtLeast(max_range * sin_half_fov);
   const double ma = a_.margin[0], mb = b_.margin[0], mg = g_.margin[0];
   const double reach = max_range + ma + mb;
   const double close = std::max(0.0, min_range - ma - mb);
@@ -99,19 +94,21 @@ SweptFanFilter::SweptFanFilter(const Vec3& forward, const Vec3& lateral,
   Splat(a_min, limits_.a_min);
   Splat(a_max, limits_.a_max);
   Splat(b_max, limits_.b_max);
-  Splat(Up(reach * reach * (1.0 + 1e-5)), limits_.range_sq_max);
-  Splat(Down(close * close * (1.0 - 1e-5)), limits_.range_sq_min);
-  Splat(Down(-mg), limits_.g_lo);
-  Splat(Up(span + mg), limits_.g_hi);
-  Splat(Down(a_min - ma), limits_.a_lo);
-  Splat(Up(a_max + ma), limits_.a_hi);
-  Splat(Down(-b_max - mb), limits_.b_lo);
-  Splat(Up(b_max + mb), limits_.b_hi);
+  Splat(FloatAtLeast(reach * reach * (1.0 + 1e-5)),
+        limits_.range_sq_max);
+  Splat(FloatAtMost(close * close * (1.0 - 1e-5)),
+        limits_.range_sq_min);
+  Splat(FloatAtMost(-mg), limits_.g_lo);
+  Splat(FloatAtLeast(span + mg), limits_.g_hi);
+  Splat(FloatAtMost(a_min - ma), limits_.a_lo);
+  Splat(FloatAtLeast(a_max + ma), limits_.a_hi);
+  Splat(FloatAtMost(-b_max - mb), limits_.b_lo);
+  Splat(FloatAtLeast(b_max + mb), limits_.b_hi);
   Splat(static_cast<float>(sin_half_fov), limits_.sin_h);
   Splat(static_cast<float>(cos_half_fov), limits_.cos_h);
   // A point's wedge-side values -sin(h) a +- cos(h) b are off by at most
   // sin(h) ma + cos(h) mb plus their own rounding, well within ma + mb.
-  Splat(Up(ma + mb), limits_.w_slack);
+  Splat(FloatAtLeast(ma + mb), limits_.w_slack);
 }
 
 namespace {
