@@ -113,77 +113,69 @@ SweptFanFilter::SweptFanFilter(const Vec3& forward, const Vec3& lateral,
 
 namespace {
 
-// The tests themselves, inlined into the walk.
-struct Tests {
-  template <class Form>
-  static F4 Value(const Form& f, F4 x, F4 y, F4 z) {
-    return Load(f.v[0]) * x + Load(f.v[1]) * y + Load(f.v[2]) * z -
-           Load(f.offset);
-  }
-  template <class Form>
-  static F4 Radius(const Form& f, F4 x, F4 y, F4 z) {
-    return Load(f.abs_v[0]) * x + Load(f.abs_v[1]) * y +
-           Load(f.abs_v[2]) * z + Load(f.margin);
-  }
-
-  template <class Filter, class Limits>
-  static unsigned Children(const Filter& s, const Limits& lim,
-                           const NodeIndex::Children& c) {
-    const F4 cx = Load(c.cx), cy = Load(c.cy), cz = Load(c.cz);
-    const F4 kx = Load(c.kx), ky = Load(c.ky), kz = Load(c.kz);
-    const F4 g = Value(s.g, cx, cy, cz), gr = Radius(s.g, kx, ky, kz);
-    M4 ok = (g + gr >= 0.0f) & (g - gr <= Load(lim.span));
-    const F4 a = Value(s.a, cx, cy, cz), ar = Radius(s.a, kx, ky, kz);
-    ok &= (a + ar >= Load(lim.a_min)) & (a - ar <= Load(lim.a_max));
-    const F4 b = Value(s.b, cx, cy, cz), br = Radius(s.b, kx, ky, kz);
-    const F4 b_max = Load(lim.b_max);
-    ok &= (b - br <= b_max) & (b + br >= -b_max);
-    // Wedge sides -sin(h) a +- cos(h) b <= 0 somewhere on the box's (a, b)
-    // rectangle (ar, br include the margins).
-    const F4 sin_h = Load(lim.sin_h), cos_h = Load(lim.cos_h);
-    const F4 a_far = -sin_h * (a + ar);
-    ok &= (a_far + cos_h * (b - br) <= 0.0f) & (a_far - cos_h * (b + br) <= 0.0f);
-    // The box's (a, b) rectangle must come within max range of the apex.
-    const F4 zero = {0.0f, 0.0f, 0.0f, 0.0f};
-    const F4 qa = Max(a - ar, zero);
-    const F4 qb = Max(Max(b - br, -b - br), zero);
-    ok &= qa * qa + qb * qb <= Load(lim.range_sq_max);
-    return Bits(ok);
-  }
-
-  template <class Filter, class Limits>
-  static unsigned Points(const Filter& s, const Limits& lim, const float* x,
-                         const float* y, const float* z) {
-    const F4 px = Load(x), py = Load(y), pz = Load(z);
-    const F4 g = Value(s.g, px, py, pz);
-    M4 ok = (g >= Load(lim.g_lo)) & (g <= Load(lim.g_hi));
-    const F4 a = Value(s.a, px, py, pz);
-    ok &= (a >= Load(lim.a_lo)) & (a <= Load(lim.a_hi));
-    const F4 b = Value(s.b, px, py, pz);
-    ok &= (b >= Load(lim.b_lo)) & (b <= Load(lim.b_hi));
-    const F4 a_side = -Load(lim.sin_h) * a, b_side = Load(lim.cos_h) * b;
-    const F4 w_slack = Load(lim.w_slack);
-    ok &= (a_side + b_side <= w_slack) & (a_side - b_side <= w_slack);
-    const F4 range_sq = a * a + b * b;
-    ok &= (range_sq <= Load(lim.range_sq_max)) &
-          (range_sq >= Load(lim.range_sq_min));
-    return Bits(ok);
-  }
-};
+// A form's value and its radius over a box (half extents x, y, z; margin
+// included), four lanes at a time.
+template <class Form>
+F4 Value(const Form& f, F4 x, F4 y, F4 z) {
+  return Load(f.v[0]) * x + Load(f.v[1]) * y + Load(f.v[2]) * z -
+         Load(f.offset);
+}
+template <class Form>
+F4 Radius(const Form& f, F4 x, F4 y, F4 z) {
+  return Load(f.abs_v[0]) * x + Load(f.abs_v[1]) * y + Load(f.abs_v[2]) * z +
+         Load(f.margin);
+}
 
 }  // namespace
 
-// The forms by name, for Tests (which sees no private members).
-struct SweptFanFilter::Forms {
-  const Form &g, &a, &b;
-};
+inline unsigned SweptFanFilter::ChildMask(const NodeIndex::Children& c) const {
+  const Limits& lim = limits_;
+  const F4 cx = Load(c.cx), cy = Load(c.cy), cz = Load(c.cz);
+  const F4 kx = Load(c.kx), ky = Load(c.ky), kz = Load(c.kz);
+  const F4 g = Value(g_, cx, cy, cz), gr = Radius(g_, kx, ky, kz);
+  M4 ok = (g + gr >= 0.0f) & (g - gr <= Load(lim.span));
+  const F4 a = Value(a_, cx, cy, cz), ar = Radius(a_, kx, ky, kz);
+  ok &= (a + ar >= Load(lim.a_min)) & (a - ar <= Load(lim.a_max));
+  const F4 b = Value(b_, cx, cy, cz), br = Radius(b_, kx, ky, kz);
+  const F4 b_max = Load(lim.b_max);
+  ok &= (b - br <= b_max) & (b + br >= -b_max);
+  // Wedge sides -sin(h) a +- cos(h) b <= 0 somewhere on the box's (a, b)
+  // rectangle (ar, br include the margins).
+  const F4 sin_h = Load(lim.sin_h), cos_h = Load(lim.cos_h);
+  const F4 a_far = -sin_h * (a + ar);
+  ok &= (a_far + cos_h * (b - br) <= 0.0f) &
+        (a_far - cos_h * (b + br) <= 0.0f);
+  // The box's (a, b) rectangle must come within max range of the apex.
+  const F4 zero = {0.0f, 0.0f, 0.0f, 0.0f};
+  const F4 qa = Max(a - ar, zero);
+  const F4 qb = Max(Max(b - br, -b - br), zero);
+  ok &= qa * qa + qb * qb <= Load(lim.range_sq_max);
+  return Bits(ok);
+}
+
+inline unsigned SweptFanFilter::PointMask(const NodeIndex::Block& block) const {
+  const Limits& lim = limits_;
+  const F4 px = Load(block.x), py = Load(block.y), pz = Load(block.z);
+  const F4 g = Value(g_, px, py, pz);
+  M4 ok = (g >= Load(lim.g_lo)) & (g <= Load(lim.g_hi));
+  const F4 a = Value(a_, px, py, pz);
+  ok &= (a >= Load(lim.a_lo)) & (a <= Load(lim.a_hi));
+  const F4 b = Value(b_, px, py, pz);
+  ok &= (b >= Load(lim.b_lo)) & (b <= Load(lim.b_hi));
+  const F4 a_side = -Load(lim.sin_h) * a, b_side = Load(lim.cos_h) * b;
+  const F4 w_slack = Load(lim.w_slack);
+  ok &= (a_side + b_side <= w_slack) & (a_side - b_side <= w_slack);
+  const F4 range_sq = a * a + b * b;
+  ok &= (range_sq <= Load(lim.range_sq_max)) &
+        (range_sq >= Load(lim.range_sq_min));
+  return Bits(ok);
+}
 
 int64_t SweptFanFilter::Collect(std::vector<Candidate>* out) const {
-  const Forms forms{g_, a_, b_};
   int64_t tested = 0;
   index_.VisitWide(
       [&](const NodeIndex::Children& children) {
-        return Tests::Children(forms, limits_, children);
+        return ChildMask(children);
       },
       [&](const NodeIndex::LeafPoints& leaf) {
         // Branch-free compaction: every lane is written, the kept ones
@@ -193,7 +185,7 @@ int64_t SweptFanFilter::Collect(std::vector<Candidate>* out) const {
         Candidate* slots = out->data();
         for (int32_t b = 0; b < leaf.num_blocks; ++b) {
           const NodeIndex::Block& block = leaf.blocks[b];
-          unsigned mask = Tests::Points(forms, limits_, block.x, block.y, block.z);
+          unsigned mask = PointMask(block);
           const int32_t rest = leaf.count - b * NodeIndex::kBlock;
           if (rest < NodeIndex::kBlock) mask &= (1u << rest) - 1u;
           const Vec3* positions = leaf.points + b * NodeIndex::kBlock;

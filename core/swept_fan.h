@@ -66,7 +66,10 @@ class SweptFanFilter {
   // float data; `extra` = other magnitudes the comparisons meet.
   static Form MakeForm(const Vec3& v, const Vec3& start_rel, double bound,
                        double extra);
-  struct Forms;
+  // Bit j set: child j may hold a point of the swept volume / point j of
+  // the block may lie in it (conservative; the walk's inner tests).
+  unsigned ChildMask(const NodeIndex::Children& children) const;
+  unsigned PointMask(const NodeIndex::Block& block) const;
 
   const NodeIndex& index_;
   Form g_, a_, b_;   // crossing depth, along and across the fan
