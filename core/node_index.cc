@@ -45,14 +45,12 @@ NodeIndex::NodeIndex(std::vector<Vec3> points, int leaf_size)
 
   if (nodes[0].leaf()) {
     // A single leaf: the root tree node holds it as its only child.
-    tree_.emplace_back();
-    Children& root = tree_[0];
-    root = Children{};
-    root.count = 1;
-    SetChild(&root, 0, nodes[0], ~AddLeaf(nodes[0]));
-    return;
+    const int32_t root_leaf = 0;
+    AddTreeNode(nodes, &root_leaf, 1);
+  } else {
+    Collapse(nodes, 0);
   }
-  Collapse(nodes, 0);
+  order_ = {};  // build scratch: the leaves hold the ids now
 }
 
 int32_t NodeIndex::BuildBinary(int32_t begin, int32_t end, int leaf_size,
@@ -105,9 +103,15 @@ int32_t NodeIndex::Collapse(const std::vector<BinaryNode>& nodes, int32_t id) {
   std::sort(open, open + count, [&](int32_t a, int32_t b) {
     return nodes[a].begin < nodes[b].begin;
   });
+  return AddTreeNode(nodes, open, count);
+}
+
+// Appends the tree node whose children are the binary nodes `open`
+// (leaves become leaves, inner nodes are collapsed in turn).
+int32_t NodeIndex::AddTreeNode(const std::vector<BinaryNode>& nodes,
+                               const int32_t* open, int count) {
   const int32_t self = static_cast<int32_t>(tree_.size());
-  tree_.emplace_back();
-  tree_[self] = Children{};
+  tree_.emplace_back();  // value-initialised: empty slots are zero
   tree_[self].count = count;
   for (int j = 0; j < count; ++j) {
     const BinaryNode& n = nodes[open[j]];
@@ -123,7 +127,7 @@ int32_t NodeIndex::AddLeaf(const BinaryNode& node) {
   std::sort(order_.begin() + node.begin, order_.begin() + node.end);
   const int32_t first_block = static_cast<int32_t>(blocks_.size());
   const int32_t count = node.end - node.begin;
-  const int32_t num_blocks = (count + kBlock - 1) / kBlock;
+  const int32_t num_blocks = (count + kBlock - 1) / kBlock;  // >= 1
   for (int32_t i = 0; i < num_blocks * kBlock; ++i) {
     const int32_t id = order_[node.begin + std::min(i, count - 1)];
     if (i % kBlock == 0) blocks_.emplace_back();
@@ -135,7 +139,7 @@ int32_t NodeIndex::AddLeaf(const BinaryNode& node) {
     block.id[i % kBlock] = id;
     ordered_.push_back(points_[id]);
   }
-  leaves_.push_back({first_block, count});
+  leaves_.push_back({first_block, count, num_blocks});
   return static_cast<int32_t>(leaves_.size()) - 1;
 }
 

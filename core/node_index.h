@@ -95,6 +95,8 @@ class NodeIndex {
   int32_t BuildBinary(int32_t begin, int32_t end, int leaf_size,
                       std::vector<BinaryNode>* nodes);
   int32_t Collapse(const std::vector<BinaryNode>& nodes, int32_t id);
+  int32_t AddTreeNode(const std::vector<BinaryNode>& nodes,
+                      const int32_t* open, int count);
   int32_t AddLeaf(const BinaryNode& node);
   void SetChild(Children* children, int slot, const BinaryNode& node,
                 int32_t child) const;
@@ -102,10 +104,11 @@ class NodeIndex {
   struct Leaf {
     int32_t first_block;
     int32_t count;
+    int32_t num_blocks;
   };
 
   std::vector<Vec3> points_;
-  std::vector<int32_t> order_;  // point ids, as the median splits left them
+  std::vector<int32_t> order_;  // point ids during the build (then empty)
   Vec3 origin_ = Vec3::Zero();
   double max_abs_coordinate_ = 0.0;
   double visit_pad_ = 0.0;  // added to bounds handed out in double by Visit
@@ -140,8 +143,7 @@ void NodeIndex::VisitWide(ChildMask&& child_mask, OnLeaf&& on_leaf) const {
       } else {
         const Leaf& leaf = leaves_[~child];
         const Block* b = blocks_.data() + leaf.first_block;
-        const int32_t n = (leaf.count + kBlock - 1) / kBlock;
-        for (int32_t i = 0; i < n; ++i) __builtin_prefetch(b + i);
+        for (int32_t i = 0; i < leaf.num_blocks; ++i) __builtin_prefetch(b + i);
         leaf_mask |= 1u << j;
       }
     }
@@ -149,7 +151,7 @@ void NodeIndex::VisitWide(ChildMask&& child_mask, OnLeaf&& on_leaf) const {
       const Leaf& leaf = leaves_[~node.child[__builtin_ctz(leaf_mask)]];
       on_leaf(LeafPoints{blocks_.data() + leaf.first_block,
                          ordered_.data() + leaf.first_block * kBlock,
-                         leaf.count, (leaf.count + kBlock - 1) / kBlock});
+                         leaf.count, leaf.num_blocks});
     }
   }
 }
