@@ -143,7 +143,9 @@ void NodeIndex::VisitWide(ChildMask&& child_mask, OnLeaf&& on_leaf) const {
       } else {
         const Leaf& leaf = leaves_[~child];
         const Block* b = blocks_.data() + leaf.first_block;
-        for (int32_t i = 0; i < leaf.num_blocks; ++i) __builtin_prefetch(b + i);
+        for (int32_t i = 0; i < leaf.num_blocks; ++i) {
+          __builtin_prefetch(b + i);
+        }
         leaf_mask |= 1u << j;
       }
     }
@@ -162,7 +164,8 @@ void NodeIndex::Visit(MayIntersect&& may_intersect, OnPoint&& on_point) const {
       [&](const Children& node) {
         unsigned mask = 0;
         for (int j = 0; j < node.count; ++j) {
-          const Vec3 center = origin_ + Vec3(node.cx[j], node.cy[j], node.cz[j]);
+          const Vec3 center =
+              origin_ + Vec3(node.cx[j], node.cy[j], node.cz[j]);
           const Vec3 half_extent =
               Vec3(node.kx[j], node.ky[j], node.kz[j]).array() + visit_pad_;
           if (may_intersect(center, half_extent.norm() * (1.0 + 1e-12),

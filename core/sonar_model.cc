@@ -123,7 +123,7 @@ SonarModel::SonarModel(const SonarOptions& options, const Structure& structure,
 // position p; the slab condition is the caller's. The node record is read
 // only for the incidence limit (its normal).
 inline bool SonarModel::InFanAt(const SonarFrame& frame, const Vec3& p,
-                         const Vec3& s, int32_t node) const {
+                                const Vec3& s, int32_t node) const {
   const Vec3 d = s - p;
   const double range_sq = d.squaredNorm();
   if (range_sq <= 0.0 || range_sq < options_.min_range * options_.min_range ||
@@ -185,10 +185,10 @@ void SonarModel::SweptFanPoses(const Configuration& from,
   // With a beam thickness the walk uses this scalar, double-precision test
   // of each tree child (a plane fan takes the vectorised SweptFanFilter,
   // below). The swept fan is V = {p_u + t dp + a f + b l : t in [0, 1],
-  // (a, b) in W}, W the fan's annular wedge, thickened by h/2 along n. In the fan
-  // frame (f, l, n) at p_u a point has coordinates (alpha, beta, gamma); the
-  // plane at time t is gamma = t dn, and there the point sits at
-  // e(t) = (alpha - t df, beta - t dl) from the apex.
+  // (a, b) in W}, W the fan's annular wedge, thickened by h/2 along n. In
+  // the fan frame (f, l, n) at p_u a point has coordinates (alpha, beta,
+  // gamma); the plane at time t is gamma = t dn, and there the point sits
+  // at e(t) = (alpha - t df, beta - t dl) from the apex.
   //
   // A tree node's points lie in its sphere (c, rho) and in its box
   // c +- k (half extents k), so along a unit axis u their coordinate

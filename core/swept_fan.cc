@@ -59,7 +59,7 @@ SweptFanFilter::Form SweptFanFilter::MakeForm(const Vec3& v,
   Splat(static_cast<float>(v.dot(start_rel)), form.offset);
   const double l1 = v.cwiseAbs().sum();
   Splat(FloatAtLeast(kMarginUlps *
-           (l1 * (bound + start_rel.cwiseAbs().maxCoeff()) + extra)),
+                     (l1 * (bound + start_rel.cwiseAbs().maxCoeff()) + extra)),
         form.margin);
   return form;
 }
@@ -94,10 +94,8 @@ SweptFanFilter::SweptFanFilter(const Vec3& forward, const Vec3& lateral,
   Splat(a_min, limits_.a_min);
   Splat(a_max, limits_.a_max);
   Splat(b_max, limits_.b_max);
-  Splat(FloatAtLeast(reach * reach * (1.0 + 1e-5)),
-        limits_.range_sq_max);
-  Splat(FloatAtMost(close * close * (1.0 - 1e-5)),
-        limits_.range_sq_min);
+  Splat(FloatAtLeast(reach * reach * (1.0 + 1e-5)), limits_.range_sq_max);
+  Splat(FloatAtMost(close * close * (1.0 - 1e-5)), limits_.range_sq_min);
   Splat(FloatAtMost(-mg), limits_.g_lo);
   Splat(FloatAtLeast(span + mg), limits_.g_hi);
   Splat(FloatAtMost(a_min - ma), limits_.a_lo);
@@ -143,8 +141,7 @@ inline unsigned SweptFanFilter::ChildMask(const NodeIndex::Children& c) const {
   // rectangle (ar, br include the margins).
   const F4 sin_h = Load(lim.sin_h), cos_h = Load(lim.cos_h);
   const F4 a_far = -sin_h * (a + ar);
-  ok &= (a_far + cos_h * (b - br) <= 0.0f) &
-        (a_far - cos_h * (b + br) <= 0.0f);
+  ok &= (a_far + cos_h * (b - br) <= 0.0f) & (a_far - cos_h * (b + br) <= 0.0f);
   // The box's (a, b) rectangle must come within max range of the apex.
   const F4 zero = {0.0f, 0.0f, 0.0f, 0.0f};
   const F4 qa = Max(a - ar, zero);
@@ -174,14 +171,13 @@ inline unsigned SweptFanFilter::PointMask(const NodeIndex::Block& block) const {
 int64_t SweptFanFilter::Collect(std::vector<Candidate>* out) const {
   int64_t tested = 0;
   index_.VisitWide(
-      [&](const NodeIndex::Children& children) {
-        return ChildMask(children);
-      },
+      [&](const NodeIndex::Children& children) { return ChildMask(children); },
       [&](const NodeIndex::LeafPoints& leaf) {
         // Branch-free compaction: every lane is written, the kept ones
         // advance the end.
         size_t n = out->size();
-        out->resize(n + static_cast<size_t>(leaf.num_blocks) * NodeIndex::kBlock);
+        out->resize(n +
+                    static_cast<size_t>(leaf.num_blocks) * NodeIndex::kBlock);
         Candidate* slots = out->data();
         for (int32_t b = 0; b < leaf.num_blocks; ++b) {
           const NodeIndex::Block& block = leaf.blocks[b];

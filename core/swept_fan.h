@@ -72,14 +72,14 @@ class SweptFanFilter {
   unsigned PointMask(const NodeIndex::Block& block) const;
 
   const NodeIndex& index_;
-  Form g_, a_, b_;   // crossing depth, along and across the fan
+  Form g_, a_, b_;  // crossing depth, along and across the fan
   // Thresholds, each in four lanes: g_lo ... b_hi are for points (with the
   // margins folded in), the others for boxes.
   struct alignas(16) Limits {
-    float span[4];                   // |dn|
+    float span[4];                       // |dn|
     float a_min[4], a_max[4], b_max[4];  // the wedge's bounding box
-    float range_sq_max[4];           // (max_range + margins)^2, rounded up
-    float range_sq_min[4];           // (min_range - margins)^2, rounded down
+    float range_sq_max[4];               // (max_range + margins)^2, rounded up
+    float range_sq_min[4];  // (min_range - margins)^2, rounded down
     float g_lo[4], g_hi[4], a_lo[4], a_hi[4], b_lo[4], b_hi[4];
     float sin_h[4], cos_h[4];  // of half the field of view
     float w_slack[4];          // rounding of a point's wedge-side values

@@ -34,10 +34,10 @@ struct RestrictedSearchOptions {
   bool IsValid(std::string* error) const;
 };
 
-// The exact model on ArcSubgraph(graph, keep) (core/coverage_graph.h) under `options` (its limits;
-// its own restricted search is switched off). Returns the walk in `graph`'s
-// arc ids when the run found one that covers every target some arc of
-// `graph` observes; nullopt otherwise.
+// The exact model on ArcSubgraph(graph, keep) (core/coverage_graph.h) under
+// `options` (its limits; its own restricted search is switched off). Returns
+// the walk in `graph`'s arc ids when the run found one that covers every target
+// some arc of `graph` observes; nullopt otherwise.
 std::optional<Walk> SolveRestricted(const CoverageGraph& graph,
                                     const std::vector<uint8_t>& keep,
                                     const PostmanSolverOptions& options);

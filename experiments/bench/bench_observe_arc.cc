@@ -79,13 +79,9 @@ std::unique_ptr<Workload> MakeWorkload(const std::string& name,
   }
   std::vector<int32_t> nodes;
   for (const auto& [from, to] : w->arcs) {
-    std::vector<Vec3> positions;
+    std::vector<Vec3> positions, targets;
     sonar.SweptFanPoses(from, to, ArcYaw(from.position, to.position, 0.0),
-                        &nodes, &positions);
-    std::vector<Vec3> targets;
-    for (int32_t k : nodes) {
-      targets.push_back(w->problem->structure().nodes[k].position);
-    }
+                        &nodes, &positions, nullptr, &targets);
     w->ray_from.push_back(std::move(positions));
     w->ray_to.push_back(std::move(targets));
     const std::vector<int32_t> seen = sonar.ObserveArc(from, to);

@@ -139,8 +139,8 @@ TEST(SweptFanFilter, KeepsEveryNodeFarFromTheOrigin) {
     const Cloud cloud(RandomCloud(rng, 3000, far, 15.0));
     size_t seen = 0;
     for (int a = 0; a < 240; ++a) {
-      Configuration from{far + rng.InBox(Vec3::Constant(-17), Vec3::Constant(17)),
-                         0.0};
+      Configuration from{
+          far + rng.InBox(Vec3::Constant(-17), Vec3::Constant(17)), 0.0};
       Configuration to{from.position + rng.Uniform(0.3, 8.0) * rng.Direction(),
                        rng.Uniform(-kPi / 2, kPi / 2)};
       seen += ExpectSameAsExhaustive(cloud, from, to, "far cloud", a);
@@ -166,9 +166,8 @@ TEST(SweptFanFilter, KeepsEveryNodeWhenTheMoveNearlyLiesInTheFanPlane) {
       // forward axis (cos p, 0, sin p); move along it, tilted by `tilt`.
       const double pitch = rng.Uniform(-1.2, -0.3);
       const double elevation = pitch + (a % 2 == 0 ? tilt : -tilt);
-      Configuration from{Vec3(rng.Uniform(-6, 2), rng.Uniform(1, 7),
-                              rng.Uniform(2, 7)),
-                         0.0};
+      Configuration from{
+          Vec3(rng.Uniform(-6, 2), rng.Uniform(1, 7), rng.Uniform(2, 7)), 0.0};
       const Vec3 along(std::cos(elevation), 0.0, std::sin(elevation));
       Configuration to{from.position + rng.Uniform(1, 6) * along, pitch};
       seen += ExpectSameAsExhaustive(cloud, from, to, "near-parallel", arc);
@@ -199,7 +198,8 @@ TEST(SweptFanFilter, KeepsNodesPlacedOnTheFanBoundaries) {
       const Vec3 p = from.position + t * dp;
       for (double range : {options.min_range, options.max_range,
                            rng.Uniform(options.min_range, options.max_range)}) {
-        for (double angle : {-half_fov, half_fov, rng.Uniform(-half_fov, half_fov)}) {
+        for (double angle :
+             {-half_fov, half_fov, rng.Uniform(-half_fov, half_fov)}) {
           nodes.push_back(p + range * (std::cos(angle) * frame.forward +
                                        std::sin(angle) * frame.lateral));
         }

@@ -49,7 +49,8 @@ bool ClosedAtDepot(const CoverageGraph& g, const Walk& walk) {
 TEST(ArcSubgraph, KeepsExactlyTheFlaggedArcsWithTheirCostsAndObservations) {
   const CoverageGraph g = RandomPostmanInstance(3, Small());
   std::vector<uint8_t> keep(static_cast<size_t>(g.num_arcs()), 0);
-  for (int32_t a = 0; a < g.num_arcs(); a += 2) keep[static_cast<size_t>(a)] = 1;
+  for (int32_t a = 0; a < g.num_arcs(); a += 2)
+    keep[static_cast<size_t>(a)] = 1;
   std::vector<int32_t> arc_of;
   const CoverageGraph sub = ArcSubgraph(g, keep, &arc_of);
   EXPECT_EQ(sub.num_nodes(), g.num_nodes());
@@ -60,10 +61,14 @@ TEST(ArcSubgraph, KeepsExactlyTheFlaggedArcsWithTheirCostsAndObservations) {
   for (int32_t b = 0; b < sub.num_arcs(); ++b) {
     const int32_t a = arc_of[static_cast<size_t>(b)];
     EXPECT_EQ(a, 2 * b);
-    EXPECT_EQ(sub.arcs[static_cast<size_t>(b)].tail, g.arcs[static_cast<size_t>(a)].tail);
-    EXPECT_EQ(sub.arcs[static_cast<size_t>(b)].head, g.arcs[static_cast<size_t>(a)].head);
-    EXPECT_EQ(sub.arcs[static_cast<size_t>(b)].cost, g.arcs[static_cast<size_t>(a)].cost);
-    EXPECT_EQ(sub.arcs[static_cast<size_t>(b)].yaw, g.arcs[static_cast<size_t>(a)].yaw);
+    EXPECT_EQ(sub.arcs[static_cast<size_t>(b)].tail,
+              g.arcs[static_cast<size_t>(a)].tail);
+    EXPECT_EQ(sub.arcs[static_cast<size_t>(b)].head,
+              g.arcs[static_cast<size_t>(a)].head);
+    EXPECT_EQ(sub.arcs[static_cast<size_t>(b)].cost,
+              g.arcs[static_cast<size_t>(a)].cost);
+    EXPECT_EQ(sub.arcs[static_cast<size_t>(b)].yaw,
+              g.arcs[static_cast<size_t>(a)].yaw);
     const auto seen_sub = sub.Observations(b);
     const auto seen = g.Observations(a);
     EXPECT_EQ(std::vector<int32_t>(seen_sub.begin(), seen_sub.end()),
