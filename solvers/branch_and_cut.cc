@@ -117,6 +117,15 @@ std::string FormatValue(double v) {
 
 }  // namespace
 
+std::string FormatGapPercent(double gap) {
+  if (!std::isfinite(gap)) return "-";
+  const double percent = 100.0 * std::max(0.0, gap);
+  if (percent < 5e-4) return "0%";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.3g%%", percent);
+  return buffer;
+}
+
 double SafeLpDualBound(const LpModel& model, const LpResult& result,
                        double dual_tolerance) {
   const double fallback =
@@ -237,8 +246,7 @@ std::string BranchAndCutResult::BriefReport() const {
   if (has_solution) out << ", objective " << objective;
   out << ", bound " << FormatValue(bound);
   if (has_solution && std::isfinite(gap)) {
-    out.precision(3);
-    out << ", gap " << 100.0 * gap << "%";
+    out << ", gap " << FormatGapPercent(gap);
   }
   out.precision(4);
   out << ", " << nodes << " nodes, " << cuts_added << " cuts, " << lp_solves
@@ -265,6 +273,11 @@ std::string BranchAndCutResult::FullReport() const {
       << heuristic_solutions << " improving; " << incumbent_updates
       << " incumbent updates; " << columns_fixed
       << " bounds tightened by reduced costs\n";
+  for (const SeparatorReport& sep : separators) {
+    out << "  separator " << sep.name << ": " << sep.calls << " calls, "
+        << sep.cuts_returned << " cuts returned, " << sep.cuts_added
+        << " added, " << sep.seconds << " s\n";
+  }
   out << "  time " << seconds << " s: LP " << lp_seconds << " s, separation "
       << separation_seconds << " s, heuristics " << heuristic_seconds
       << " s\n";
@@ -296,6 +309,7 @@ class BranchAndCut::Impl {
        BranchAndCutCallbacks* callbacks, const BranchAndCutOptions& options);
 
   void SetIncumbent(std::span<const double> solution);
+  void AddSeparator(CutSeparator* separator);
   BranchAndCutResult Solve();
 
  private:
@@ -322,6 +336,11 @@ class BranchAndCut::Impl {
   void OfferSolution(std::span<const double> solution, bool from_heuristic);
   void RunHeuristic(std::span<const double> x);
   int32_t AddCuts(std::vector<LpRow>* cuts, std::span<const double> x);
+  // callbacks->SeparateFractional and the separators on the LP point of a
+  // node at `depth`; returns the number of rows added to the LP.
+  int32_t SeparateFractional(const LpResult& lp, int32_t depth, int32_t round);
+  // Open nodes that the incumbent does not prune.
+  int64_t UnprunedOpenNodes() const;
   int32_t ReaddPoolCuts(std::span<const double> x);
   void AgeCuts(const LpResult& lp);
   void ReducedCostFixing();
@@ -342,6 +361,8 @@ class BranchAndCut::Impl {
   MixedIntegerProblem problem_;
   LpBackend* backend_;
   BranchAndCutCallbacks* callbacks_;
+  std::vector<CutSeparator*> separators_;
+  std::vector<int64_t> separator_added_;  // new pool rows per separator
   BranchAndCutCallbacks default_callbacks_;
   BranchAndCutOptions options_;
   bool solved_ = false;
@@ -540,6 +561,13 @@ std::string BranchAndCut::Impl::Infeasibility(
   return "";
 }
 
+void BranchAndCut::Impl::AddSeparator(CutSeparator* separator) {
+  CW_CHECK(!solved_, "BranchAndCut::AddSeparator after Solve");
+  if (separator == nullptr) throw InputError("BranchAndCut: null separator");
+  separators_.push_back(separator);
+  separator_added_.push_back(0);
+}
+
 void BranchAndCut::Impl::SetIncumbent(std::span<const double> solution) {
   const std::string why = Infeasibility(solution);
   if (!why.empty()) {
@@ -693,6 +721,44 @@ int32_t BranchAndCut::Impl::AddCuts(std::vector<LpRow>* cuts,
   cuts->clear();
   if (!rows.empty()) backend_->AddRows(rows);
   return static_cast<int32_t>(rows.size());
+}
+
+int32_t BranchAndCut::Impl::SeparateFractional(const LpResult& lp,
+                                               int32_t depth, int32_t round) {
+  std::vector<LpRow> cuts;
+  callbacks_->SeparateFractional(lp.x, &cuts);
+  int32_t added = AddCuts(&cuts, lp.x);
+  SeparationContext context;
+  context.x = lp.x;
+  context.lp_result = &lp;
+  context.backend = backend_;
+  context.integer = problem_.integer;
+  context.depth = depth;
+  context.round = round;
+  for (size_t k = 0; k < separators_.size(); ++k) {
+    CutSeparator* separator = separators_[k];
+    if (separator->scope() == CutScope::kRootOnly && depth > 0) continue;
+    if (SecondsSince(start_) >= options_.time_limit_seconds) break;
+    context.lp = &backend_->model();
+    cuts.clear();
+    separator->Separate(context, &cuts);
+    const int64_t before = result_.cuts_added;
+    added += AddCuts(&cuts, lp.x);
+    separator_added_[k] += result_.cuts_added - before;
+  }
+  return added;
+}
+
+int64_t BranchAndCut::Impl::UnprunedOpenNodes() const {
+  const double cutoff = Cutoff();
+  int64_t count = 0;
+  // The open list is a heap; count on a copy.
+  auto heap = open_;
+  while (!heap.empty()) {
+    if (heap.top()->bound < cutoff) ++count;
+    heap.pop();
+  }
+  return count;
 }
 
 int32_t BranchAndCut::Impl::ReaddPoolCuts(std::span<const double> x) {
@@ -873,14 +939,15 @@ void BranchAndCut::Impl::Log(bool force, const char* event) {
                "[%s] %-10s nodes %lld open %lld incumbent %s bound %s",
                problem_.name.c_str(), event,
                static_cast<long long>(result_.nodes),
-               static_cast<long long>(open_.size()),
+               static_cast<long long>(UnprunedOpenNodes()),
                result_.has_solution ? FormatValue(result_.objective).c_str()
                                     : "-",
-               FormatValue(bound).c_str());
+               std::isfinite(bound) ? FormatValue(bound).c_str() : "-");
   if (result_.has_solution && std::isfinite(bound)) {
-    std::fprintf(stderr, " gap %.3f%%",
-                 100.0 * (result_.objective - bound) /
-                     std::max(std::abs(result_.objective), 1e-9));
+    std::fprintf(stderr, " gap %s",
+                 FormatGapPercent(std::max(0.0, result_.objective - bound) /
+                                  std::max(std::abs(result_.objective), 1e-9))
+                     .c_str());
   }
   std::fprintf(stderr, " cuts %lld lps %lld time %.2f s\n",
                static_cast<long long>(result_.cuts_added),
@@ -968,6 +1035,9 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
       first_solve = false;
     }
     current_bound_ = bound;
+    // The root's bound after its latest cut round (also when the root is
+    // pruned by the incumbent or closes integral).
+    if (root) result_.root_bound = bound;
     if (PrunedByBound(bound)) return NodeOutcome::kPruned;
 
     if (IsIntegral(lp.x)) {
@@ -1018,11 +1088,7 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
     if (rounds >= max_rounds || tailing) break;
     const auto sep_start = Clock::now();
     int32_t added = ReaddPoolCuts(lp.x);
-    if (added == 0) {
-      cuts.clear();
-      callbacks_->SeparateFractional(lp.x, &cuts);
-      added = AddCuts(&cuts, lp.x);
-    }
+    if (added == 0) added = SeparateFractional(lp, node->depth, rounds);
     result_.separation_seconds += SecondsSince(sep_start);
     if (added == 0) break;
     ++rounds;
@@ -1109,12 +1175,14 @@ BranchAndCutResult BranchAndCut::Impl::Solve() {
   }
   cur_lo_ = root_lo_;
   cur_hi_ = root_hi_;
-  if (result_.has_solution) Log(true, "start");
 
   auto root = std::make_unique<Node>();
   root->id = next_node_id_++;
   open_.push(root.get());
   node_store_.push_back(std::move(root));
+  // The root's bound is -inf until its LP is solved: the start line shows
+  // no bound (or the known one), never the incumbent's.
+  if (result_.has_solution) Log(true, "start");
   result_.status = BranchAndCutStatus::kOptimal;
   bool stopped = false;
   Node* next = nullptr;
@@ -1167,7 +1235,12 @@ BranchAndCutResult BranchAndCut::Impl::Solve() {
     Log(false, "progress");
   }
   current_bound_ = kInf;
-  result_.open_nodes = static_cast<int64_t>(open_.size());
+  result_.open_nodes = UnprunedOpenNodes();
+  for (size_t k = 0; k < separators_.size(); ++k) {
+    const CutSeparatorStats& st = separators_[k]->stats();
+    result_.separators.push_back({separators_[k]->name(), st.calls, st.cuts,
+                                  separator_added_[k], st.seconds});
+  }
   if (!stopped) {
     if (incomplete_) {
       result_.status = BranchAndCutStatus::kLpFailures;
@@ -1212,6 +1285,10 @@ BranchAndCut::~BranchAndCut() = default;
 
 void BranchAndCut::SetIncumbent(std::span<const double> solution) {
   impl_->SetIncumbent(solution);
+}
+
+void BranchAndCut::AddSeparator(CutSeparator* separator) {
+  impl_->AddSeparator(separator);
 }
 
 BranchAndCutResult BranchAndCut::Solve() { return impl_->Solve(); }

@@ -32,16 +32,19 @@
 //      column): callbacks->CheckIntegral either accepts it (with a feasible
 //      solution of cost <= c^T x, which becomes the incumbent if better) or
 //      returns violated lazy cuts (then the LP is re-solved);
-//   3. x fractional: scan the cut pool for violated cuts, then
-//      callbacks->SeparateFractional; stop on no cuts, on `max_cut_rounds`,
+//   3. x fractional: scan the cut pool for violated cuts; when it has none,
+//      callbacks->SeparateFractional, then every separator of AddSeparator
+//      (cut_separator.h; kRootOnly ones at the root only), each one's cuts
+//      added to the LP before the next runs; stop on no cuts, on
+//      `max_cut_rounds`,
 //      or on tailing-off (bound gain below `tailing_off_relative_gain` over
 //      `tailing_off_rounds` rounds);
 //   4. primal heuristic (callbacks->Heuristic) at the root every
 //      `heuristic_frequency` cut rounds and on its last LP, then on the
 //      first LP of every `heuristic_frequency`-th node;
 //   5. branch.
-// Cuts are global (valid for every node): once separated they stay in a
-// pool; rows that stay slack for `cut_age_limit` consecutive LP solves are
+// Cuts are global (valid for every node; kRootOnly separators run at the
+// root, where their cuts are global): once separated they stay in a pool; rows that stay slack for `cut_age_limit` consecutive LP solves are
 // removed from the LP (not from the pool) and re-added when violated again.
 //
 // Bounds
@@ -86,6 +89,7 @@
 #include <string>
 #include <vector>
 
+#include "solvers/cut_separator.h"
 #include "solvers/lp_backend.h"
 #include "solvers/lp_model.h"
 
@@ -148,6 +152,15 @@ struct BranchAndCutOptions {
   bool IsValid(std::string* error) const;
 };
 
+// What one separator did in a search (cut_separator.h).
+struct SeparatorReport {
+  std::string name;
+  int64_t calls = 0;
+  int64_t cuts_returned = 0;  // rows the separator returned
+  int64_t cuts_added = 0;     // new pool entries among them (violated, new)
+  double seconds = 0.0;
+};
+
 enum class BranchAndCutStatus {
   kOptimal,     // the incumbent is optimal (gap within 1e-6 relative)
   kGapReached,  // stopped at relative_gap / absolute_gap
@@ -189,8 +202,10 @@ struct BranchAndCutResult {
 
   double seconds = 0.0;
   double lp_seconds = 0.0;
-  double separation_seconds = 0.0;
+  double separation_seconds = 0.0;  // callbacks and separators
   double heuristic_seconds = 0.0;
+  // One entry per separator added with AddSeparator, in order.
+  std::vector<SeparatorReport> separators;
 
   bool optimal() const { return status == BranchAndCutStatus::kOptimal; }
   std::string BriefReport() const;
@@ -211,6 +226,7 @@ class BranchAndCutCallbacks {
                              std::vector<double>* solution,
                              std::vector<LpRow>* cuts);
   // Appends cuts violated by the fractional LP point x (valid globally).
+  // Runs before the separators of BranchAndCut::AddSeparator.
   virtual void SeparateFractional(std::span<const double> x,
                                   std::vector<LpRow>* cuts);
   // May fill `solution` (size n) with a feasible solution from the LP point
@@ -235,6 +251,10 @@ class BranchAndCut {
   // against the rows, bounds and integrality (tolerance 1e-6): throws
   // InputError naming the first violated row or column otherwise.
   void SetIncumbent(std::span<const double> solution);
+  // A cut separator run on fractional LP points after
+  // callbacks->SeparateFractional, in the order added (kRootOnly ones at
+  // the root only). Not owned; it must outlive Solve().
+  void AddSeparator(CutSeparator* separator);
   // Runs the search (once).
   BranchAndCutResult Solve();
 
@@ -242,6 +262,12 @@ class BranchAndCut {
   class Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+// A relative gap as a percentage for logs and reports: 3 significant
+// digits ("9.58%", "16.7%", "0.0123%"), "0%" below 0.0005% (what 3 decimals
+// of a percent would show as zero, e.g. round-off of 1e-14), "-" when the
+// gap is not finite.
+std::string FormatGapPercent(double gap);
 
 // The safe lower bound of an optimal LpResult: D(y) (lp_backend.h) where
 // reduced costs with |d_j| <= dual_tolerance count as 0. When a reduced cost

@@ -85,7 +85,10 @@ bool ConnectivitySeparatorOptions::IsValid(std::string* error) const {
 ConnectivitySeparator::ConnectivitySeparator(
     const CoverageGraph& graph, const PostmanMip& mip,
     const ConnectivitySeparatorOptions& options)
-    : graph_(graph), mip_(mip), options_(options) {
+    : CutSeparator("connectivity", CutScope::kGlobal),
+      graph_(graph),
+      mip_(mip),
+      options_(options) {
   std::string error;
   if (!options_.IsValid(&error)) throw InputError(error);
   CW_CHECK(mip_.exact && mip_.num_arcs == graph_.num_arcs(),

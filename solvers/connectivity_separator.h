@@ -42,6 +42,7 @@
 #include <vector>
 
 #include "core/coverage_graph.h"
+#include "solvers/cut_separator.h"
 #include "solvers/lp_model.h"
 #include "solvers/postman_mip.h"
 
@@ -74,7 +75,8 @@ struct ConnectivitySeparatorStats {
   int64_t group_cuts = 0;
 };
 
-class ConnectivitySeparator {
+// As a CutSeparator ("connectivity", global) it runs SeparateFractional.
+class ConnectivitySeparator final : public CutSeparator {
  public:
   // `graph` is the reduced graph and `mip` its exact model (mip.exact).
   // Both must outlive the separator. Throws InputError for invalid options.
@@ -89,7 +91,15 @@ class ConnectivitySeparator {
   // Appends cuts violated by the fractional point x.
   void SeparateFractional(std::span<const double> x, std::vector<LpRow>* cuts);
 
-  const ConnectivitySeparatorStats& stats() const { return stats_; }
+  const ConnectivitySeparatorStats& connectivity_stats() const {
+    return stats_;
+  }
+
+ protected:
+  void DoSeparate(const SeparationContext& context,
+                  std::vector<LpRow>* cuts) override {
+    SeparateFractional(context.x, cuts);
+  }
 
  private:
   // Cuts for node set S (in_set marks it); returns how many were added.

@@ -38,6 +38,8 @@ coverwalk_add_test(postman_presolve_test solvers/postman_presolve_test.cc)
 coverwalk_add_test(postman_catalogue_test solvers/postman_catalogue_test.cc)
 coverwalk_add_test(branch_and_cut_test solvers/branch_and_cut_test.cc)
 coverwalk_add_test(connectivity_separator_test solvers/connectivity_separator_test.cc)
+coverwalk_add_test(gomory_hu_tree_test solvers/gomory_hu_tree_test.cc)
+coverwalk_add_test(parity_separator_test solvers/parity_separator_test.cc)
 coverwalk_add_test(postman_solver_test solvers/postman_solver_test.cc)
 coverwalk_add_test(restricted_search_test solvers/restricted_search_test.cc)
 

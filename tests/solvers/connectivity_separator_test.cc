@@ -243,9 +243,9 @@ TEST(ConnectivitySeparatorIntegral,
                                 {optimum, WalkSolution(*b, kTwoIslandsWalk)});
   // Both families for S = {2, 3}: x(2->1) >= y(2->3) and, row {2->3} lying
   // inside S, x(2->1) >= 1.
-  EXPECT_EQ(separator.stats().integral_calls, 1);
-  EXPECT_GE(separator.stats().usage_cuts, 1);
-  EXPECT_GE(separator.stats().group_cuts, 1);
+  EXPECT_EQ(separator.connectivity_stats().integral_calls, 1);
+  EXPECT_GE(separator.connectivity_stats().usage_cuts, 1);
+  EXPECT_GE(separator.connectivity_stats().group_cuts, 1);
   bool found_group = false, found_usage = false;
   for (const LpRow& cut : cuts) {
     if (cut.lo == 1.0 && cut.terms.size() == 1 &&
@@ -374,10 +374,10 @@ TEST(ConnectivitySeparatorFractional, WeakBridgeIsCutByMaxFlow) {
     std::vector<LpRow> cuts;
     separator.SeparateFractional(point, &cuts);
     ASSERT_FALSE(cuts.empty());
-    EXPECT_EQ(separator.stats().fractional_calls, 1);
-    EXPECT_GT(separator.stats().max_flow_runs, 0);
-    EXPECT_EQ(separator.stats().usage_cuts > 0, v.usage);
-    EXPECT_EQ(separator.stats().group_cuts > 0, v.group);
+    EXPECT_EQ(separator.connectivity_stats().fractional_calls, 1);
+    EXPECT_GT(separator.connectivity_stats().max_flow_runs, 0);
+    EXPECT_EQ(separator.connectivity_stats().usage_cuts > 0, v.usage);
+    EXPECT_EQ(separator.connectivity_stats().group_cuts > 0, v.group);
     ExpectCutsSeparateAndAreValid(cuts, point,
                                   {optimum, WalkSolution(*b, kTwoIslandsWalk)});
     // The most violated cuts around {2, 3}: violation 1 - 0.8.
@@ -415,7 +415,7 @@ TEST(ConnectivitySeparatorFractional, NoGreedySetsAndNoMaxFlowFindNothingHere) {
   std::vector<LpRow> cuts;
   separator.SeparateFractional(BridgePoint(*b), &cuts);
   EXPECT_TRUE(cuts.empty());
-  EXPECT_EQ(separator.stats().max_flow_runs, 0);
+  EXPECT_EQ(separator.connectivity_stats().max_flow_runs, 0);
 }
 
 TEST(ConnectivitySeparatorFractional, DisconnectedSupportIsCutByItsComponents) {
@@ -429,7 +429,7 @@ TEST(ConnectivitySeparatorFractional, DisconnectedSupportIsCutByItsComponents) {
   std::vector<LpRow> cuts;
   separator.SeparateFractional(point, &cuts);
   ASSERT_FALSE(cuts.empty());
-  EXPECT_EQ(separator.stats().max_flow_runs, 0);
+  EXPECT_EQ(separator.connectivity_stats().max_flow_runs, 0);
   ExpectCutsSeparateAndAreValid(cuts, point, {CbcOptimum(*b)});
   // Around the component {2, 3} (x(delta+) = 0): the group cut
   // x(2->1) >= 1 is violated by 1, the usage cut x(2->1) >= y(2->3) by 1/2.
@@ -550,7 +550,7 @@ TEST(ConnectivitySeparatorRandom, CutsNeverCutOffTheOptimalWalk) {
         total_cuts += static_cast<int64_t>(cuts.size());
         if (::testing::Test::HasFailure()) return;
       }
-      total_max_flow += separator.stats().max_flow_runs;
+      total_max_flow += separator.connectivity_stats().max_flow_runs;
     }
   }
   // Not vacuous: cuts were found, some by max-flow.
