@@ -133,6 +133,10 @@ void ReadSolver(ConfigMap& root, PostmanSolverOptions* solver) {
             Range::AtLeast(0));
   map->Read("usage_cuts", &solver->connectivity.usage_cuts);
   map->Read("group_cutset_cuts", &solver->connectivity.group_cutset_cuts);
+  map->Read("parity_cuts", &solver->parity_cuts);
+  map->Read("cgl_cuts", &solver->cgl_cuts);
+  map->Read("ip1_stage_fraction", &solver->ip1_stage_fraction,
+            Range::Above(0));
   bool log = solver->search.verbosity > 0;
   if (map->Read("log", &log)) solver->search.verbosity = log ? 1 : 0;
   map->Finish();
@@ -433,6 +437,18 @@ ExperimentConfig LoadExperimentConfig(
   config.cspace = ReadCspace(root);
   config.start = ReadStart(root, config.cspace);
   return config;
+}
+
+PostmanSolverOptions SolverOptionsFromOverrides(
+    const std::vector<std::string>& overrides) {
+  ConfigDocument document = ConfigDocument::Parse("{}", "--set");
+  document.ApplyOverrides(overrides);
+  ConfigMap root = document.Root();
+  root.Has("solver");
+  root.Finish();  // only solver.* keys
+  PostmanSolverOptions solver;
+  ReadSolver(root, &solver);
+  return solver;
 }
 
 ExperimentConfig MeshFileExperimentConfig(const std::string& mesh_path) {

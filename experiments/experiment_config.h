@@ -95,7 +95,8 @@
 //
 //   solver:                      # the postman solvers (solvers/postman_solver.h)
 //     lp: clp                    # LP backend: clp | ipopt
-//     time_limit: 60             # s, each mode's branch-and-cut
+//     time_limit: 60             # s, each mode's wall time (exact mode
+//                                #   includes its IP (1) stage)
 //     relative_gap: 1e-6         # stop at this gap, 0 <= x < 1
 //     node_limit: ...            # branch-and-bound nodes (default: none)
 //     presolve_rows: true        # merge identical, drop dominated rows
@@ -105,6 +106,10 @@
 //     strong_branching_candidates: 8   # 0 = pseudocosts only
 //     usage_cuts: true           # x(delta+(S)) >= y_a
 //     group_cutset_cuts: true    # x(delta+(S)) + x(R outside S) >= 1
+//     parity_cuts: true          # odd-cut inequalities (parity_separator.h)
+//     cgl_cuts: true             # Cgl Gomory/MIR/zero-half/... at the root
+//     ip1_stage_fraction: 0.1    # --mode exact: share of time_limit for
+//                                #   its IP (1) stage, in (0, 1]
 //     log: false                 # branch-and-cut progress lines on stderr
 #pragma once
 
@@ -178,6 +183,12 @@ struct ExperimentConfig {
 // starts with `path` and the key path.
 ExperimentConfig LoadExperimentConfig(
     const std::string& path, const std::vector<std::string>& overrides = {});
+
+// The solver section alone, for commands without a config (`solve --set
+// solver.parity_cuts=false`): the defaults with `overrides` applied; a key
+// outside solver: is an error naming it. Same checks as a config file.
+PostmanSolverOptions SolverOptionsFromOverrides(
+    const std::vector<std::string>& overrides);
 
 // One inspected part loaded from `mesh_path` with every default (name = the
 // file stem). The file itself is read later, by BuildScene.

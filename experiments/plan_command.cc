@@ -266,21 +266,25 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   err << "plan: roadmap: " << roadmap.OneLine() << "\n" << std::flush;
 
   // Both modes on the same graph; the exact one starts from the approximate
-  // walk when solver.use_approximate_incumbent (solved then even in --mode
-  // exact, but not reported).
+  // walk when solver.use_approximate_incumbent (in --mode exact from its own
+  // IP (1) stage, inside its time limit).
   const bool want_approx = args.mode != "exact";
   const bool want_exact = args.mode != "approx";
   std::optional<ModeRun> approx;
   std::optional<ModeRun> exact;
   PostmanSolution approx_solution;
-  if (want_approx || config.solver.use_approximate_incumbent) {
+  if (want_approx) {
     approx_solution = SolveApproximatePostman(graph, config.solver);
     err << "plan: " << approx_solution.BriefReport() << "\n" << std::flush;
-    if (want_approx) approx = ModeRun{approx_solution, std::nullopt};
+    approx = ModeRun{approx_solution, std::nullopt};
   }
   if (want_exact) {
+    // --mode exact: the exact solve runs its own capped IP (1) stage within
+    // its time limit.
     const PostmanSolution* incumbent =
-        config.solver.use_approximate_incumbent ? &approx_solution : nullptr;
+        config.solver.use_approximate_incumbent && want_approx
+            ? &approx_solution
+            : nullptr;
     exact = ModeRun{SolveExactPostman(graph, config.solver, incumbent),
                     std::nullopt};
     err << "plan: " << exact->solution.BriefReport() << "\n" << std::flush;

@@ -7,9 +7,11 @@
 #include <iostream>
 #include <memory>
 #include <sstream>
+#include <utility>
 
 #include "core/errors.h"
 #include "core/geometry.h"
+#include "experiments/experiment_config.h"
 #include "experiments/result_files.h"
 #include "solvers/coverage_instance.h"
 
@@ -77,6 +79,14 @@ void WritePostmanSolutionFields(const PostmanSolution& s, JsonWriter* json) {
   j.Field("observable_targets", s.observable_targets);
   j.Field("covered_targets", s.covered_targets);
   j.Field("seconds", s.seconds);
+  if (s.mode == PostmanMode::kExact) {
+    // How the exact mode's time was split (its own IP (1) stage, the exact
+    // branch-and-cut).
+    j.Key("time_split").BeginObject();
+    j.Field("ip1_stage_seconds", s.ip1_stage_seconds);
+    j.Field("search_seconds", s.search_seconds);
+    j.EndObject();
+  }
   j.Key("presolve").BeginObject();
   j.Field("status", PostmanPresolveStatusName(s.presolve.status));
   j.Field("usable_arcs", s.presolve.num_usable_arcs);
@@ -107,6 +117,17 @@ void WritePostmanSolutionFields(const PostmanSolution& s, JsonWriter* json) {
   j.Field("lp_seconds", r.lp_seconds);
   j.Field("separation_seconds", r.separation_seconds);
   j.Field("heuristic_seconds", r.heuristic_seconds);
+  j.Key("separators").BeginArray();
+  for (const SeparatorReport& sep : r.separators) {
+    j.BeginObject();
+    j.Field("name", sep.name);
+    j.Field("calls", sep.calls);
+    j.Field("cuts_returned", sep.cuts_returned);
+    j.Field("cuts_added", sep.cuts_added);
+    j.Field("seconds", sep.seconds);
+    j.EndObject();
+  }
+  j.EndArray();
   j.EndObject();
 }
 
@@ -123,7 +144,17 @@ int RunSolve(const SolveArgs& args, std::ostream& out) {
     throw InputError("--mode: '" + args.mode +
                      "' is not a mode (accepted: exact, approx, both)");
   }
-  PostmanSolverOptions options;
+  for (const std::string& o : args.overrides) {
+    for (const auto& [key, flag] :
+         {std::pair<const char*, const char*>{"solver.lp=", "--lp"},
+          {"solver.time_limit=", "--time-limit"},
+          {"solver.relative_gap=", "--gap"}}) {
+      if (o.rfind(key, 0) == 0) {
+        throw InputError("--set " + o + ": solve sets this with " + flag);
+      }
+    }
+  }
+  PostmanSolverOptions options = SolverOptionsFromOverrides(args.overrides);
   try {
     options.lp = ParseLpBackendKind(args.lp);
   } catch (const InputError& e) {
@@ -148,16 +179,18 @@ int RunSolve(const SolveArgs& args, std::ostream& out) {
   std::vector<PostmanSolution> solutions;
   const bool want_approx = args.mode != "exact";
   const bool want_exact = args.mode != "approx";
+  // --mode both: each mode gets the time limit, the exact one reusing the
+  // approximate walk and bound; --mode exact: SolveExactPostman runs its own
+  // capped IP (1) stage inside the one limit.
   PostmanSolution approx;
-  if (want_approx || options.use_approximate_incumbent) {
+  if (want_approx) {
     approx = SolveApproximatePostman(graph, options);
-    if (want_approx) {
-      out << approx.BriefReport() << "\n";
-      solutions.push_back(approx);
-    }
+    out << approx.BriefReport() << "\n";
+    solutions.push_back(approx);
   }
   if (want_exact) {
-    PostmanSolution exact = SolveExactPostman(graph, options, &approx);
+    PostmanSolution exact =
+        SolveExactPostman(graph, options, want_approx ? &approx : nullptr);
     out << exact.BriefReport() << "\n";
     solutions.push_back(std::move(exact));
   }
@@ -217,6 +250,10 @@ void RegisterSolveCommand(CLI::App& app, CommandAction* action) {
   sub->add_option("--gap", args->gap,
                   "Relative gap at which the search stops (0.01 = 1%)")
       ->capture_default_str();
+  sub->add_option(
+      "--set", args->overrides,
+      "Override a solver option, e.g. --set solver.parity_cuts=false "
+      "(repeatable; the solver: section of a config)");
   sub->add_flag("-q,--quiet", args->quiet, "No progress lines on stderr");
   sub->callback([args, action] {
     *action = [args] { return RunSolve(*args, std::cout); };

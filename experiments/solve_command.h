@@ -12,6 +12,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "core/coverage_graph.h"
 #include "experiments/command.h"
@@ -31,6 +32,9 @@ struct SolveArgs {
   std::string lp = "clp";     // ipopt | clp
   double time_limit = 60.0;   // s per mode's branch-and-cut, > 0
   double gap = 1e-6;          // relative gap at which to stop, [0, 1)
+  // solver.key=value overrides (experiment_config.h's solver section),
+  // applied before --lp, --time-limit and --gap.
+  std::vector<std::string> overrides;
   bool quiet = false;
 };
 

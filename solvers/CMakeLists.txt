@@ -3,6 +3,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
 pkg_check_modules(CLP REQUIRED IMPORTED_TARGET clp)
 pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
+pkg_check_modules(CGL REQUIRED IMPORTED_TARGET cgl osi-clp)
 
 add_library(coverwalk_solvers
   clp_lp_backend.cc
@@ -18,6 +19,10 @@ add_library(coverwalk_solvers
   walk.cc
   branch_and_cut.cc
   connectivity_separator.cc
+  cut_separator.cc
+  cgl_separator.cc
+  gomory_hu_tree.cc
+  parity_separator.cc
   postman_mip.cc
   postman_solver.cc
   restricted_search.cc
@@ -26,4 +31,5 @@ add_library(coverwalk::solvers ALIAS coverwalk_solvers)
 target_include_directories(coverwalk_solvers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coverwalk_solvers
   PUBLIC coverwalk::core
-  PRIVATE PkgConfig::IPOPT PkgConfig::CLP PkgConfig::CBC coverwalk_warnings)
+  PRIVATE PkgConfig::IPOPT PkgConfig::CLP PkgConfig::CBC PkgConfig::CGL
+          coverwalk_warnings)

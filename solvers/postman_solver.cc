@@ -145,10 +145,8 @@ class ExactCallbacks : public BranchAndCutCallbacks {
                      std::vector<LpRow>* cuts) override {
     return separator_.SeparateIntegral(x, solution, cuts);
   }
-  void SeparateFractional(std::span<const double> x,
-                          std::vector<LpRow>* cuts) override {
-    separator_.SeparateFractional(x, cuts);
-  }
+  // Fractional points: the branch-and-cut runs it as a CutSeparator.
+  ConnectivitySeparator* separator() { return &separator_; }
   bool Heuristic(std::span<const double> x,
                  std::vector<double>* solution) override {
     const std::span<const double> arc_x =
@@ -191,7 +189,7 @@ class ExactCallbacks : public BranchAndCutCallbacks {
     return true;
   }
   const ConnectivitySeparatorStats& stats() const {
-    return separator_.stats();
+    return separator_.connectivity_stats();
   }
 
  private:
@@ -209,14 +207,38 @@ class ExactCallbacks : public BranchAndCutCallbacks {
 };
 
 // `problem` is copied: the callbacks keep referring to the PostmanMip.
+// The separators of both models besides connectivity, in the order they
+// run after it.
+struct ModelSeparators {
+  std::unique_ptr<ParitySeparator> parity;
+  std::unique_ptr<CglSeparator> cgl;
+
+  ModelSeparators(const CoverageGraph& reduced, const PostmanMip& mip,
+                  const PostmanSolverOptions& options) {
+    if (options.parity_cuts) {
+      parity = std::make_unique<ParitySeparator>(reduced, mip.coverage_rows,
+                                                 options.parity);
+    }
+    if (options.cgl_cuts) cgl = std::make_unique<CglSeparator>(options.cgl);
+  }
+  std::vector<CutSeparator*> list() const {
+    std::vector<CutSeparator*> out;
+    if (parity) out.push_back(parity.get());
+    if (cgl) out.push_back(cgl.get());
+    return out;
+  }
+};
+
 BranchAndCutResult RunSearch(MixedIntegerProblem problem,
                              BranchAndCutCallbacks* callbacks,
+                             const std::vector<CutSeparator*>& separators,
                              const PostmanSolverOptions& options,
                              const BranchAndCutOptions& search,
                              const std::vector<double>* incumbent) {
   std::unique_ptr<LpBackend> backend =
       MakeLpBackend(options.lp, options.lp_options);
   BranchAndCut bc(std::move(problem), backend.get(), callbacks, search);
+  for (CutSeparator* separator : separators) bc.AddSeparator(separator);
   if (incumbent != nullptr) bc.SetIncumbent(*incumbent);
   return bc.Solve();
 }
@@ -265,6 +287,17 @@ bool PostmanSolverOptions::IsValid(std::string* error) const {
   if (!connectivity.IsValid(error)) return false;
   if (!heuristic.IsValid(error)) return false;
   if (!restricted_search.IsValid(error)) return false;
+  if (!parity.IsValid(error)) return false;
+  if (!cgl.IsValid(error)) return false;
+  if (!(ip1_stage_fraction > 0.0 && ip1_stage_fraction <= 1.0)) {
+    if (error != nullptr) {
+      std::ostringstream out;
+      out << "PostmanSolverOptions: ip1_stage_fraction = " << ip1_stage_fraction
+          << " must be in (0, 1]";
+      *error = out.str();
+    }
+    return false;
+  }
   return true;
 }
 
@@ -275,9 +308,7 @@ std::string PostmanSolution::BriefReport() const {
       << "): " << PostmanStatusName(status);
   if (has_walk()) {
     out << ", cost " << cost << " m, bound " << bound;
-    out.precision(3);
-    out << ", gap " << 100.0 * gap << "%";
-    out.precision(6);
+    out << ", gap " << FormatGapPercent(gap);
     out << ", " << total_steps << " steps";
     if (mode == PostmanMode::kApproximate) {
       out << " (" << subtour_steps << " in " << subtours << " subtours)";
@@ -325,8 +356,12 @@ PostmanSolution SolveApproximatePostman(const CoverageGraph& graph,
   const PostmanMip layout = BuildApproximatePostmanMip(
       prepared.reduced, prepared.presolve.rows, prepared.original_arc);
   ApproximateCallbacks callbacks(prepared.reduced, layout, options.heuristic);
-  s.search = RunSearch(layout.problem, &callbacks, options, options.search,
-                       nullptr);
+  ModelSeparators separators(prepared.reduced, layout, options);
+  BranchAndCutOptions search = options.search;
+  search.time_limit_seconds = std::max(
+      1e-3, options.search.time_limit_seconds - SecondsSince(start));
+  s.search = RunSearch(layout.problem, &callbacks, separators.list(), options,
+                       search, nullptr);
   s.status = StatusOfSearch(s.search);
   s.bound = s.search.bound;
   if (!s.search.has_solution) {
@@ -364,9 +399,16 @@ PostmanSolution SolveExactPostman(const CoverageGraph& graph,
   ThrowIfInvalid(options);
   PostmanSolution approx_storage;
   if (approximate == nullptr && options.use_approximate_incumbent) {
-    approx_storage = SolveApproximatePostman(graph, options);
+    // The IP (1) stage: a capped share of the time (its walk and bound are
+    // what the exact search needs from it; the exact model's own bound soon
+    // passes IP (1)'s).
+    PostmanSolverOptions stage = options;
+    stage.search.time_limit_seconds =
+        options.ip1_stage_fraction * options.search.time_limit_seconds;
+    approx_storage = SolveApproximatePostman(graph, stage);
     approximate = &approx_storage;
   }
+  const double ip1_stage_seconds = SecondsSince(start);
   Prepared prepared = Prepare(graph, options);
   PostmanSolution s =
       StartSolution(PostmanMode::kExact, graph, options, &prepared);
@@ -381,9 +423,14 @@ PostmanSolution SolveExactPostman(const CoverageGraph& graph,
   std::vector<double> incumbent;
   Walk incumbent_walk;
   bool have_incumbent = false;
-  if (approximate != nullptr && approximate->has_walk()) {
+  if (approximate != nullptr &&
+      approximate->status != PostmanStatus::kInfeasible &&
+      std::isfinite(approximate->bound)) {
+    // IP (1)'s bound is proven even when its search stopped early.
     search.known_lower_bound =
         std::max(search.known_lower_bound, approximate->bound);
+  }
+  if (approximate != nullptr && approximate->has_walk()) {
     // The approximate walk in reduced arc ids, shortened by ImproveWalk.
     std::vector<int32_t> reduced_of(static_cast<size_t>(graph.num_arcs()), -1);
     for (size_t r = 0; r < prepared.original_arc.size(); ++r) {
@@ -411,10 +458,21 @@ PostmanSolution SolveExactPostman(const CoverageGraph& graph,
       }
     }
   }
-  ExactCallbacks callbacks(prepared.reduced, layout, options);
+  // What is left of the time limit after the IP (1) stage and the set-up.
+  search.time_limit_seconds = std::max(
+      1e-3, options.search.time_limit_seconds - SecondsSince(start));
+  PostmanSolverOptions exact_options = options;
+  exact_options.search.time_limit_seconds = search.time_limit_seconds;
+  ExactCallbacks callbacks(prepared.reduced, layout, exact_options);
   if (have_incumbent) callbacks.SetBestWalk(incumbent_walk);
-  s.search = RunSearch(layout.problem, &callbacks, options, search,
+  ModelSeparators separators(prepared.reduced, layout, options);
+  std::vector<CutSeparator*> list = {callbacks.separator()};
+  for (CutSeparator* sep : separators.list()) list.push_back(sep);
+  const auto search_start = Clock::now();
+  s.search = RunSearch(layout.problem, &callbacks, list, options, search,
                        have_incumbent ? &incumbent : nullptr);
+  s.search_seconds = SecondsSince(search_start);
+  s.ip1_stage_seconds = approximate == &approx_storage ? ip1_stage_seconds : 0.0;
   s.separation = callbacks.stats();
   s.status = StatusOfSearch(s.search);
   s.bound = s.search.bound;

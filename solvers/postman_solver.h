@@ -33,8 +33,10 @@
 
 #include "core/coverage_graph.h"
 #include "solvers/branch_and_cut.h"
+#include "solvers/cgl_separator.h"
 #include "solvers/connectivity_separator.h"
 #include "solvers/lp_backend.h"
+#include "solvers/parity_separator.h"
 #include "solvers/postman_heuristics.h"
 #include "solvers/postman_presolve.h"
 #include "solvers/restricted_search.h"
@@ -49,8 +51,22 @@ struct PostmanSolverOptions {
   LpBackendKind lp = LpBackendKind::kClp;  // solver.lp: ipopt | clp
   LpBackendOptions lp_options;
   // Search limits and tolerances (time limit, relative gap, nodes, log).
-  // The time limit applies to each mode's branch-and-cut separately.
+  // search.time_limit_seconds bounds each mode's wall time: the approximate
+  // mode's whole solve, and the exact mode's whole solve including its
+  // IP (1) stage when it runs one (see ip1_stage_fraction).
   BranchAndCutOptions search;
+  // Exact mode without a given approximate solution: the IP (1) stage
+  // (whose walk is the first incumbent and whose bound the first lower
+  // bound) may use at most this fraction of search.time_limit_seconds; the
+  // exact search gets what is left. In (0, 1].
+  double ip1_stage_fraction = 0.1;
+  // Parity (odd-cut) inequalities (parity_separator.h) in both modes.
+  bool parity_cuts = true;
+  ParitySeparatorOptions parity;
+  // COIN-OR Cgl's general-purpose cuts at the root (cgl_separator.h) in
+  // both modes.
+  bool cgl_cuts = true;
+  CglSeparatorOptions cgl;
   // Merge identical and drop dominated coverage rows (the arc/node
   // reduction to q0's component always runs).
   bool presolve_rows = true;
@@ -108,6 +124,10 @@ struct PostmanSolution {
   double presolve_seconds = 0.0;
   double seconds = 0.0;  // whole solve, including the approximate
                          // incumbent of exact mode
+  // Exact mode: seconds of its own IP (1) stage (0 when the approximate
+  // solution was given) and of the exact branch-and-cut.
+  double ip1_stage_seconds = 0.0;
+  double search_seconds = 0.0;
 
   bool has_walk() const {
     return status == PostmanStatus::kOptimal ||
@@ -120,7 +140,11 @@ struct PostmanSolution {
 PostmanSolution SolveApproximatePostman(const CoverageGraph& graph,
                                         const PostmanSolverOptions& options);
 // `approximate` (may be null) is a solution of SolveApproximatePostman on
-// the same graph, reused as incumbent and bound instead of solving it again.
+// the same graph, reused as incumbent and bound instead of solving it again;
+// without it (and with use_approximate_incumbent) the IP (1) stage runs
+// first, capped at ip1_stage_fraction of the time limit, and the whole call
+// keeps to search.time_limit_seconds (plus the time of one last LP or
+// heuristic call).
 PostmanSolution SolveExactPostman(const CoverageGraph& graph,
                                   const PostmanSolverOptions& options,
                                   const PostmanSolution* approximate = nullptr);

@@ -39,6 +39,12 @@ std::optional<Walk> SolveRestricted(const CoverageGraph& graph,
   PostmanSolverOptions run = options;
   run.restricted_search.max_runs = 0;
   run.search.verbosity = 0;
+  // The run's IP (1) stage may use its whole (small) limit; the exact
+  // search gets what is left.
+  run.ip1_stage_fraction = 1.0;
+  // No Cgl rounds: they would eat the runs' small budgets (a Cgl round on
+  // the ship stern's exact LP took 0.44 s, a run has 10 s).
+  run.cgl_cuts = false;
   const PostmanSolution solution = SolveExactPostman(sub, run);
   if (!solution.has_walk()) return std::nullopt;
   Walk walk = MapWalkArcs(solution.walk, arc_of);
