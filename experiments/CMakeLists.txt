@@ -9,6 +9,7 @@ add_library(coverwalk_experiments
   plot_command.cc
   result_exports.cc
   result_files.cc
+  result_folder.cc
   solve_command.cc
   verify_command.cc
   walk_verifier.cc

@@ -27,6 +27,7 @@
 #include "experiments/plot_command.h"
 #include "experiments/result_exports.h"
 #include "experiments/result_files.h"
+#include "experiments/result_folder.h"
 #include "experiments/scene_builder.h"
 #include "experiments/solve_command.h"
 #include "experiments/walk_verifier.h"
@@ -109,11 +110,13 @@ void CheckStart(const InspectionProblem& problem, const Configuration& q0,
   }
 }
 
-// Draws the figures with `coverwalk plot`'s RunPlot; returns the stdout
-// line that says where the figures are, or why there are none.
-std::string DrawFigures(const std::string& dir) {
+// Draws the figures with `coverwalk plot`'s RunPlot, the summary read from
+// `summary`; returns the stdout line that says where the figures are, or
+// why there are none.
+std::string DrawFigures(const std::string& dir, const std::string& summary) {
   PlotArgs plot;
   plot.dir = dir;
+  plot.summary = summary;
   plot.script_stdout_to_stderr = true;
   std::ostringstream why;
   const int code = RunPlot(plot, why);
@@ -256,7 +259,14 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
       << " (" << Num(scene_seconds, 3) << " s)\n"
       << std::flush;
 
-  EnsureDirectory(args.out);
+  // An earlier run's files go now (a later --mode approx run must not leave
+  // walk_exact.csv behind); a folder with files of its own is refused.
+  ResultFolder folder = ResultFolder::Prepare(args.out);
+  if (!folder.removed().empty()) {
+    err << "plan: removed the " << folder.removed().size()
+        << " files of an earlier run in " << args.out << "\n"
+        << std::flush;
+  }
 
   // Roadmap.
   const RoadmapBuilder builder(config.planner, problem.sonar(),
@@ -300,16 +310,17 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
         << std::flush;
   }
 
-  // Files; summary.json last.
+  // Files; figures, then summary.json last.
   const std::string& dir = args.out;
-  SaveCoverageGraph(graph, dir + "/graph.cwg");
+  folder.Record("graph.cwg");
+  SaveCoverageGraph(graph, folder.Path("graph.cwg"));
   std::vector<LabelledWalk> walks;
   for (const std::optional<ModeRun>* run : {&approx, &exact}) {
     if (!*run || !(*run)->solution.has_walk()) continue;
     const PostmanSolution& s = (*run)->solution;
     const std::string mode = PostmanModeName(s.mode);
-    WriteFileAtomically(dir + "/walk_" + mode + ".csv", WalkCsv(graph, s.walk));
-    WriteFileAtomically(dir + "/walk_" + mode + ".ply", WalkPly(graph, s.walk));
+    folder.Write("walk_" + mode + ".csv", WalkCsv(graph, s.walk));
+    folder.Write("walk_" + mode + ".ply", WalkPly(graph, s.walk));
     walks.push_back(LabelledWalk{mode, s.walk, s.connecting});
   }
   const PostmanSolution* main_walk =
@@ -317,96 +328,108 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
       : approx && approx->solution.has_walk() ? &approx->solution
                                               : nullptr;
   if (main_walk != nullptr) {
-    WriteFileAtomically(dir + "/walk.csv", WalkCsv(graph, main_walk->walk));
+    folder.Write("walk.csv", WalkCsv(graph, main_walk->walk));
   }
-  WriteFileAtomically(dir + "/walk_arcs.csv", WalkArcsCsv(graph, walks));
-  WriteFileAtomically(dir + "/coverage.csv",
-                      CoverageTraceCsv(roadmap.trace, graph.num_targets));
-  WriteFileAtomically(
-      dir + "/structure_nodes.csv",
-      StructureNodesCsv(problem.structure(), graph.unobservable));
-  WriteFileAtomically(dir + "/roadmap_nodes.csv", RoadmapNodesCsv(graph));
-  WriteFileAtomically(dir + "/roadmap_edges.csv", RoadmapEdgesCsv(graph));
-  WriteFileAtomically(dir + "/structure.ply",
-                      StructurePly(problem.structure()));
-  WriteFileAtomically(dir + "/mesh.obj", SceneObj(problem.scene()));
-  WriteFileAtomically(dir + "/roadmap.ply", RoadmapPly(graph));
+  folder.Write("walk_arcs.csv", WalkArcsCsv(graph, walks));
+  folder.Write("coverage.csv",
+               CoverageTraceCsv(roadmap.trace, graph.num_targets));
+  folder.Write("structure_nodes.csv",
+               StructureNodesCsv(problem.structure(), graph.unobservable));
+  folder.Write("roadmap_nodes.csv", RoadmapNodesCsv(graph));
+  folder.Write("roadmap_edges.csv", RoadmapEdgesCsv(graph));
+  folder.Write("structure.ply", StructurePly(problem.structure()));
+  folder.Write("mesh.obj", SceneObj(problem.scene()));
+  folder.Write("roadmap.ply", RoadmapPly(graph));
 
-  JsonWriter j;
-  j.BeginObject();
-  j.Field("format", "coverwalk-plan-summary");
-  j.Field("version", int64_t{1});
-  j.Field("name", name);
-  j.Field("config", args.input);
-  j.Key("seed").Integer(static_cast<int64_t>(config.seed));
-  j.Key("overrides");
-  j.BeginArray();
-  for (const std::string& o : args.overrides) j.String(o);
-  j.EndArray();
-  j.Key("structure");
-  j.BeginObject();
-  j.Field("nodes", problem.structure().size());
-  j.Field("triangles", triangles);
-  j.Field("parts", parts);
-  j.EndObject();
-  j.Key("roadmap");
-  j.BeginObject();
-  j.Field("status", RoadmapStatusName(roadmap.status));
-  j.Field("graph_nodes", graph.num_nodes());
-  j.Field("graph_edges", graph.num_arcs() / 2);
-  j.Field("arcs", graph.num_arcs());
-  j.Field("seconds_to_95", NullIfNegative(roadmap.seconds_to_95));
-  j.Field("seconds_to_100",
-          NullIfNegative(roadmap.seconds_to_100));
-  j.Field("seconds", roadmap.seconds);
-  j.Field("coverage", roadmap.coverage());
-  j.Key("unobservable").BeginArray();
-  for (const UnobservableNode& u : graph.unobservable) {
-    j.BeginObject();
-    j.Field("node", u.node);
-    j.Key("position").BeginArray();
-    j.Number(u.position.x()).Number(u.position.y());
-    j.Number(u.position.z());
-    j.EndArray();
-    j.Field("reason", u.reason);
-    j.EndObject();
-  }
-  j.EndArray();
-  j.Field("samples", roadmap.samples);
-  j.Field("view_searches", roadmap.view_searches);
-  j.EndObject();
-  if (approx) WriteModeJson("approx", *approx, &j);
-  if (exact) WriteModeJson("exact", *exact, &j);
   const double nan = std::nan("");
   auto cost_of = [&](const std::optional<ModeRun>& run) {
     return run && run->solution.has_walk() ? run->solution.cost : nan;
   };
   const double approx_cost = cost_of(approx);
   const double exact_cost = cost_of(exact);
-  j.Key("comparison");
-  j.BeginObject();
-  j.Field("approx_cost", approx_cost);
-  j.Field("exact_cost", exact_cost);
-  j.Field("exact_bound", exact ? exact->solution.bound : nan);
-  j.Field("exact_gap", exact && exact->solution.has_walk()
-                           ? exact->solution.gap
-                           : nan);
-  j.Field("saving", approx_cost > 0.0
-                        ? 1.0 - exact_cost / approx_cost
-                        : nan);
-  j.EndObject();
   const double total_seconds = SecondsSince(start);
-  j.Key("seconds");
-  j.BeginObject();
-  j.Field("scene", scene_seconds);
-  j.Field("roadmap", roadmap.seconds);
-  j.Field("approx", approx ? approx->solution.seconds : nan);
-  j.Field("exact", exact ? exact->solution.seconds : nan);
-  j.Field("verify", verify_seconds);
-  j.Field("total", total_seconds);
-  j.EndObject();
-  j.EndObject();
-  WriteFileAtomically(dir + "/summary.json", j.Finish());
+  // The summary listing `files` (the last key).
+  auto summary_json = [&](const std::vector<std::string>& files) {
+    JsonWriter j;
+    j.BeginObject();
+    j.Field("format", "coverwalk-plan-summary");
+    j.Field("version", int64_t{1});
+    j.Field("name", name);
+    j.Field("config", args.input);
+    j.Key("seed").Integer(static_cast<int64_t>(config.seed));
+    j.Key("overrides");
+    j.BeginArray();
+    for (const std::string& o : args.overrides) j.String(o);
+    j.EndArray();
+    j.Key("structure");
+    j.BeginObject();
+    j.Field("nodes", problem.structure().size());
+    j.Field("triangles", triangles);
+    j.Field("parts", parts);
+    j.EndObject();
+    j.Key("roadmap");
+    j.BeginObject();
+    j.Field("status", RoadmapStatusName(roadmap.status));
+    j.Field("graph_nodes", graph.num_nodes());
+    j.Field("graph_edges", graph.num_arcs() / 2);
+    j.Field("arcs", graph.num_arcs());
+    j.Field("seconds_to_95", NullIfNegative(roadmap.seconds_to_95));
+    j.Field("seconds_to_100", NullIfNegative(roadmap.seconds_to_100));
+    j.Field("seconds", roadmap.seconds);
+    j.Field("coverage", roadmap.coverage());
+    j.Key("unobservable").BeginArray();
+    for (const UnobservableNode& u : graph.unobservable) {
+      j.BeginObject();
+      j.Field("node", u.node);
+      j.Key("position").BeginArray();
+      j.Number(u.position.x()).Number(u.position.y());
+      j.Number(u.position.z());
+      j.EndArray();
+      j.Field("reason", u.reason);
+      j.EndObject();
+    }
+    j.EndArray();
+    j.Field("samples", roadmap.samples);
+    j.Field("view_searches", roadmap.view_searches);
+    j.EndObject();
+    if (approx) WriteModeJson("approx", *approx, &j);
+    if (exact) WriteModeJson("exact", *exact, &j);
+    j.Key("comparison");
+    j.BeginObject();
+    j.Field("approx_cost", approx_cost);
+    j.Field("exact_cost", exact_cost);
+    j.Field("exact_bound", exact ? exact->solution.bound : nan);
+    j.Field("exact_gap",
+            exact && exact->solution.has_walk() ? exact->solution.gap : nan);
+    j.Field("saving", approx_cost > 0.0 ? 1.0 - exact_cost / approx_cost : nan);
+    j.EndObject();
+    j.Key("seconds");
+    j.BeginObject();
+    j.Field("scene", scene_seconds);
+    j.Field("roadmap", roadmap.seconds);
+    j.Field("approx", approx ? approx->solution.seconds : nan);
+    j.Field("exact", exact ? exact->solution.seconds : nan);
+    j.Field("verify", verify_seconds);
+    j.Field("total", total_seconds);
+    j.EndObject();
+    j.Key("files").BeginArray();
+    for (const std::string& f : files) j.String(f);
+    j.EndArray();
+    j.EndObject();
+    return j.Finish();
+  };
+
+  // The figures read the summary from its draft: summary.json, whose
+  // presence means "finished", comes after them.
+  std::string figures_line = "figures skipped: --no-figures";
+  if (args.figures) {
+    folder.Write(ResultFolder::kSummaryDraft,
+                 summary_json(folder.SummaryFiles()));
+    for (const std::string& f : PlanFigureFiles()) folder.Record(f);
+    figures_line = DrawFigures(dir, folder.Path(ResultFolder::kSummaryDraft));
+    folder.Remove(ResultFolder::kSummaryDraft);
+  }
+  folder.Finish(summary_json(folder.SummaryFiles()));
   err << "plan: results written to " << dir << " (" << Num(total_seconds, 3)
       << " s)\n"
       << std::flush;
@@ -421,11 +444,7 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
     Row(out, "Exact saving vs approximate",
         Num(100.0 * (1.0 - exact_cost / approx_cost), 3) + "%");
   }
-  out << "results in " << dir << "\n" << std::flush;
-  out << (args.figures ? DrawFigures(dir)
-                       : std::string("figures skipped: --no-figures"))
-      << "\n"
-      << std::flush;
+  out << "results in " << dir << "\n" << figures_line << "\n" << std::flush;
   return kExitOk;
 }
 

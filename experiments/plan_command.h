@@ -8,8 +8,8 @@
 //          -> approximate and/or exact postman walk on that one graph
 //             (config.solver; exact starts from the approximate walk)
 //          -> VerifyWalk on every walk (re-simulated, nothing cached trusted)
-//          -> DIR: summary.json, graph.cwg, walks, CSV tables and PLY/OBJ
-//             exports (experiments/result_exports.h), figures/.
+//          -> DIR: graph.cwg, walks, CSV tables and PLY/OBJ exports
+//             (experiments/result_exports.h), figures/, summary.json.
 //
 // The output folder is a contract shared with `table`, `sweep` and the figure
 // script: file names, CSV headers and summary.json keys (in order) are those
@@ -17,8 +17,13 @@
 //
 // Bad input (config, --set, a missing mesh, a start in collision, outside
 // the C-space box or enclosed by the structure) throws InputError before DIR
-// is created; every file is written atomically and summary.json last, so
-// "DIR/summary.json exists" means "the run finished". A mode that finds no
+// is created or touched. DIR may be new, empty, or hold an earlier run's
+// files: those are removed first (experiments/result_folder.h), and a
+// folder holding any other file is refused (InputError naming it, nothing
+// removed). Every file is written atomically, the figures before
+// summary.json and summary.json last, so "DIR/summary.json exists" means
+// "the run finished"; while it runs, DIR/.coverwalk-run lists its files so
+// that the next run can clean up after a killed one. A mode that finds no
 // walk is not an error: its status says so (exit 0).
 //
 // stdout: the Table-I summary (the roadmap block of build-graph, then one
@@ -62,8 +67,10 @@ void RegisterPlanCommand(CLI::App& app, CommandAction* action);
 //   summary.json        {"format": "coverwalk-plan-summary", "version": 1,
 //                        "name", "config", "seed", "overrides", "structure",
 //                        "roadmap", "approx", "exact", "comparison",
-//                        "seconds"}; a mode not run is absent, unknown
-//                        numbers are null;
+//                        "seconds", "files"}; a mode not run is absent,
+//                        unknown numbers are null; "files" lists every file
+//                        the run wrote (relative paths, figures included,
+//                        summary.json last);
 //   graph.cwg           SaveCoverageGraph;
 //   walk.csv            the exact walk (the approximate one when exact has
 //                       none), walk_approx.csv, walk_exact.csv (WalkCsv);
@@ -71,7 +78,9 @@ void RegisterPlanCommand(CLI::App& app, CommandAction* action);
 //   roadmap_edges.csv, structure.ply, mesh.obj, roadmap.ply,
 //   walk_approx.ply, walk_exact.ply (experiments/result_exports.h);
 //   figures/            by plot_results.py when python3 and matplotlib are
-//                       available (a note on stdout otherwise).
+//                       available (a note on stdout otherwise), drawn from
+//                       the files above and summary.draft.json (the summary
+//                       before "files" is final; removed afterwards).
 int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err);
 
 }  // namespace coverwalk

@@ -103,6 +103,13 @@ std::string Environment(const char* name) {
 
 }  // namespace
 
+const std::vector<std::string>& PlanFigureFiles() {
+  static const std::vector<std::string> files = {
+      "figures/structure.png", "figures/roadmap.png", "figures/walk.png",
+      "figures/coverage.png"};
+  return files;
+}
+
 std::string FindPlotScript() {
   const std::string overridden = Environment("COVERWALK_PLOT_SCRIPT");
   if (!overridden.empty()) return overridden;
@@ -159,6 +166,10 @@ int RunPlot(const PlotArgs& args, std::ostream& err) {
   if (!args.out.empty()) {
     argv.push_back("--out");
     argv.push_back(args.out);
+  }
+  if (!args.summary.empty()) {
+    argv.push_back("--summary");
+    argv.push_back(args.summary);
   }
   const SpawnOutcome run =
       Spawn(argv, /*silent=*/false, args.script_stdout_to_stderr);

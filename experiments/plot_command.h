@@ -14,6 +14,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "experiments/command.h"
 
@@ -26,6 +27,9 @@ namespace coverwalk {
 struct PlotArgs {
   std::string dir;  // result folder to read
   std::string out;  // figure folder; empty = <dir>/figures
+  // The summary to read instead of <dir>/summary.json (plan: its draft,
+  // summary.json being written after the figures); empty = the default.
+  std::string summary;
   // The script's stdout goes to stderr (plan: its stdout is the summary).
   bool script_stdout_to_stderr = false;
 };
@@ -38,6 +42,11 @@ void RegisterPlotCommand(CLI::App& app, CommandAction* action);
 // script's stdout and stderr are the caller's. Reused by `plan` to draw its
 // figures.
 int RunPlot(const PlotArgs& args, std::ostream& err);
+
+// The figures plot_results.py draws from a plan folder (not a sweep
+// folder), relative to it: figures/structure.png, figures/roadmap.png,
+// figures/walk.png, figures/coverage.png.
+const std::vector<std::string>& PlanFigureFiles();
 
 // The path of plot_results.py: $COVERWALK_PLOT_SCRIPT when set, else
 // <source dir>/experiments/scripts/plot_results.py with the source dir the

@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 """Draws the figures of a coverwalk result folder.
 
-    plot_results.py DIR [--out FIGDIR]
+    plot_results.py DIR [--out FIGDIR] [--summary FILE]
 
 DIR is the output folder of `coverwalk plan` (file names and columns: the
 plan contract) or of a sweep (results.csv). The figures go to FIGDIR
-(default DIR/figures):
+(default DIR/figures); the summary is read from FILE (default
+DIR/summary.json: `plan` passes its draft, summary.json being written after
+the figures):
 
   structure.png   structure_nodes.csv: the structure nodes, unobservable ones
                   highlighted, equal axis scaling;
@@ -494,6 +496,8 @@ def main(argv):
     parser.add_argument("dir", help="result folder (coverwalk plan, or a "
                         "sweep folder with results.csv)")
     parser.add_argument("--out", help="figure folder (default DIR/figures)")
+    parser.add_argument("--summary", help="the run's summary (default "
+                        "DIR/summary.json)")
     args = parser.parse_args(argv)
 
     folder = args.dir
@@ -510,8 +514,8 @@ def main(argv):
     data = {}
 
     def load(key, name, reader):
-        path = file(name)
-        if path is None:
+        path = name if os.path.isabs(name) else file(name)
+        if path is None or not os.path.isfile(path):
             return False
         try:
             data[key] = reader(path)
@@ -522,7 +526,10 @@ def main(argv):
             problems.append("%s: cannot read (%s)" % (path, e))
         return False
 
-    load("summary", "summary.json", read_json)
+    if args.summary and not os.path.isfile(args.summary):
+        problems.append("%s: no such summary file (--summary)" % args.summary)
+    load("summary", os.path.abspath(args.summary) if args.summary
+         else "summary.json", read_json)
     load("structure", "structure_nodes.csv",
          lambda p: read_table(p, ["node", "x", "y", "z", "observed"]))
     load("roadmap_nodes", "roadmap_nodes.csv",

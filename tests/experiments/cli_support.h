@@ -45,12 +45,15 @@ inline std::string ShellQuote(const std::string& s) {
   return out + "'";
 }
 
-// Runs `coverwalk <args>` (args already shell-quoted as needed).
-inline RunResult Coverwalk(const std::string& args) {
+// Runs `coverwalk <args>` (args already shell-quoted as needed), with the
+// environment assignments `env` ("NAME=value ...", quoted) when given.
+inline RunResult Coverwalk(const std::string& args,
+                           const std::string& env = "") {
   TempDir dir;
   const std::filesystem::path out = dir.path() / "stdout";
   const std::filesystem::path err = dir.path() / "stderr";
-  const std::string command = ShellQuote(COVERWALK_BINARY) + " " + args +
+  const std::string command = (env.empty() ? "" : env + " ") +
+                              ShellQuote(COVERWALK_BINARY) + " " + args +
                               " > " + ShellQuote(out.string()) + " 2> " +
                               ShellQuote(err.string());
   const int status = std::system(command.c_str());

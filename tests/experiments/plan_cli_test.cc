@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -409,6 +410,163 @@ TEST(PlanCli, SceneHundredsOfMetresAcrossWarnsAboutUnits) {
       Plan(SourcePath("configs/cubes.yaml"), dir.path() / "cubes");
   ASSERT_EQ(cubes.exit_code, 0) << Describe(cubes);
   EXPECT_FALSE(Contains(cubes.err, "warning: the scene")) << cubes.err;
+}
+
+}  // namespace
+
+// ------------------------------------------------ the output folder's files
+
+namespace {
+
+// Every file under `dir`, relative, sorted (folders not listed).
+std::vector<std::string> FilesUnder(const fs::path& dir) {
+  std::vector<std::string> files;
+  for (const auto& entry : fs::recursive_directory_iterator(dir)) {
+    if (!entry.is_directory()) {
+      files.push_back(entry.path().lexically_relative(dir).generic_string());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+// The strings of the summary's "files" array, sorted.
+std::vector<std::string> SummaryFiles(const std::string& json) {
+  std::vector<std::string> files;
+  const size_t begin = json.find("\"files\": [");
+  if (begin == std::string::npos) return files;
+  const size_t end = json.find(']', begin);
+  size_t at = json.find('"', begin + 9);
+  while (at != std::string::npos && at < end) {
+    const size_t close = json.find('"', at + 1);
+    files.push_back(json.substr(at + 1, close - at - 1));
+    at = json.find('"', close + 1);
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(PlanCliFolder, SummaryListsExactlyTheFilesOfTheRun) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "cubes";
+  const RunResult run = Plan(SourcePath("configs/cubes.yaml"), dir);
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  const std::vector<std::string> listed =
+      SummaryFiles(ReadAll(dir / "summary.json"));
+  EXPECT_EQ(listed, FilesUnder(dir));
+  for (const char* name : kContractFiles) {
+    EXPECT_TRUE(std::find(listed.begin(), listed.end(), name) != listed.end())
+        << name;
+  }
+  // The run's bookkeeping is gone once summary.json is written.
+  EXPECT_FALSE(fs::exists(dir / ".coverwalk-run"));
+  EXPECT_FALSE(fs::exists(dir / "summary.draft.json"));
+}
+
+TEST(PlanCliFolder, ALaterApproxRunRemovesTheEarlierExactWalkAndFigures) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "cubes";
+  const RunResult both = Plan(SourcePath("configs/cubes.yaml"), dir);
+  ASSERT_EQ(both.exit_code, 0) << Describe(both);
+  ASSERT_TRUE(fs::exists(dir / "walk_exact.csv"));
+  // Figures as `coverwalk plot DIR` leaves them after a --no-figures run.
+  tmp.Write("cubes/figures/walk.png", "an earlier walk\n");
+  const RunResult approx =
+      Plan(SourcePath("configs/cubes.yaml"), dir, "--mode approx");
+  ASSERT_EQ(approx.exit_code, 0) << Describe(approx);
+  EXPECT_TRUE(Contains(approx.err, "removed the")) << approx.err;
+  EXPECT_FALSE(fs::exists(dir / "walk_exact.csv"));
+  EXPECT_FALSE(fs::exists(dir / "walk_exact.ply"));
+  EXPECT_FALSE(fs::exists(dir / "figures"));
+  EXPECT_TRUE(fs::exists(dir / "walk_approx.csv"));
+  EXPECT_EQ(SummaryFiles(ReadAll(dir / "summary.json")), FilesUnder(dir));
+}
+
+TEST(PlanCliFolder, AnEarlierSummaryWithoutAFileListStandsForThePlanFiles) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "old";
+  // A folder from before summary.json listed its files.
+  tmp.Write("old/summary.json",
+            "{\"format\": \"coverwalk-plan-summary\", \"version\": 1}\n");
+  tmp.Write("old/walk_exact.csv", "step,arc,x,y,z,yaw_deg,pitch_deg,length_m\n");
+  tmp.Write("old/figures/walk.png", "stale\n");
+  const RunResult run =
+      Plan(SourcePath("configs/cubes.yaml"), dir, "--mode approx");
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_FALSE(fs::exists(dir / "walk_exact.csv"));
+  EXPECT_FALSE(fs::exists(dir / "figures"));
+}
+
+TEST(PlanCliFolder, AFolderWithAFileCoverwalkDidNotWriteIsRefused) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "mine";
+  tmp.Write("mine/notes.txt", "my notes\n");
+  const RunResult run = Plan(SourcePath("configs/cubes.yaml"), dir);
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "error: --out " + dir.string())) << run.err;
+  EXPECT_TRUE(Contains(run.err, "notes.txt")) << run.err;
+  EXPECT_EQ(FilesUnder(dir), std::vector<std::string>{"notes.txt"});
+  EXPECT_EQ(ReadAll(dir / "notes.txt"), "my notes\n");
+
+  // Next to an earlier run's files too: nothing is removed.
+  const fs::path run_dir = tmp.path() / "run";
+  ASSERT_EQ(Plan(SourcePath("configs/cubes.yaml"), run_dir).exit_code, 0);
+  const std::vector<std::string> before = FilesUnder(run_dir);
+  tmp.Write("run/figures/my_figure.png", "mine\n");
+  const RunResult again = Plan(SourcePath("configs/cubes.yaml"), run_dir);
+  EXPECT_EQ(again.exit_code, 2) << Describe(again);
+  EXPECT_TRUE(Contains(again.err, "figures/my_figure.png")) << again.err;
+  fs::remove(run_dir / "figures" / "my_figure.png");
+  EXPECT_EQ(FilesUnder(run_dir), before);
+}
+
+TEST(PlanCliFolder, ASweepCellsLogIsKept) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "cell";
+  const std::string log =
+      "# coverwalk sweep: attempt 2026-01-01 00:00:00: coverwalk plan ...\n";
+  tmp.Write("cell/log.txt", log);
+  const RunResult run = Plan(SourcePath("configs/cubes.yaml"), dir);
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_EQ(ReadAll(dir / "log.txt"), log);
+  const std::vector<std::string> listed =
+      SummaryFiles(ReadAll(dir / "summary.json"));
+  EXPECT_TRUE(std::find(listed.begin(), listed.end(), "log.txt") ==
+              listed.end());
+}
+
+TEST(PlanCliFolder, ARunKilledWhileDrawingHasNoSummaryAndTheNextCleansUp) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "killed";
+  // A "plot script" that kills plan (its parent) while the figures are
+  // drawn, after writing one figure.
+  const std::string script = tmp.Write(
+      "kill_plan.py",
+      "import os, signal, sys\n"
+      "folder = sys.argv[1]\n"
+      "os.makedirs(os.path.join(folder, 'figures'), exist_ok=True)\n"
+      "open(os.path.join(folder, 'figures', 'structure.png'), 'w').close()\n"
+      "os.kill(os.getppid(), signal.SIGKILL)\n");
+  const RunResult killed = Coverwalk(
+      "plan " + SourcePath("configs/cubes.yaml") + " --out " +
+      ShellQuote(dir.string()) + " --quiet",
+      "COVERWALK_PLOT_SCRIPT=" + ShellQuote(script));
+  if (killed.exit_code == 0 && Contains(killed.out, "figures skipped")) {
+    GTEST_SKIP() << "no Python with matplotlib: " << killed.out;
+  }
+  ASSERT_NE(killed.exit_code, 0) << Describe(killed);
+  // Killed while drawing: the folder does not look finished (a sweep
+  // reruns it), and the marker lists what the run wrote.
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+  ASSERT_TRUE(fs::exists(dir / ".coverwalk-run"));
+  const std::string marker = ReadAll(dir / ".coverwalk-run");
+  EXPECT_TRUE(Contains(marker, "\ngraph.cwg\n")) << marker;
+  EXPECT_TRUE(Contains(marker, "\nfigures/structure.png\n")) << marker;
+
+  const RunResult rerun = Plan(SourcePath("configs/cubes.yaml"), dir);
+  ASSERT_EQ(rerun.exit_code, 0) << Describe(rerun);
+  EXPECT_FALSE(fs::exists(dir / "figures"));
+  EXPECT_EQ(SummaryFiles(ReadAll(dir / "summary.json")), FilesUnder(dir));
 }
 
 }  // namespace
