@@ -19,9 +19,20 @@ the figures):
   coverage.png    coverage.csv: covered fraction against roadmap time, with
                   the 95% and 100% times marked;
   sweep_<p>.png   results.csv: cost and time against each swept parameter p,
-                  exact vs approximate, median over seeds with min-max bars.
+                  exact vs approximate, median over seeds with min-max bars
+                  (the two modes' bars set apart sideways); failed and
+                  missing cells are left out and named on the figure and on
+                  stderr.
 
-A figure whose files are missing is skipped with a note on stderr. Exit
+The obstacle triangles of mesh.obj (group `obstacle`) are drawn, muted grey,
+in structure.png, roadmap.png and walk.png; the inspected structure is shown
+by its nodes.
+
+Each figure drawn gets one line on stdout saying what it shows, e.g.
+"structure.png: 482 structure nodes (0 unobservable), 12 obstacle
+triangles" or "sweep_k.png: 3 values of k, 8 of 9 cells (left out: 004
+failed)"; then a line listing the files written. A figure whose files are
+missing is skipped with a note on stderr. Exit
 codes: 0 figures drawn (possibly some skipped); 2 bad input (DIR missing, no
 recognisable file, a file that is not in the expected format: the figures
 that could be drawn still are); 1 unexpected failure (e.g. no matplotlib).
@@ -50,7 +61,12 @@ STRUCTURE_COLOUR = "#4c72b0"
 UNOBSERVABLE_COLOUR = "#d62728"
 SUBTOUR_COLOUR = "#1f77b4"
 CONNECTING_COLOUR = "#ff7f0e"
+OBSTACLE_FACE = "0.62"
+OBSTACLE_EDGE = "0.45"
 MODE_COLOURS = {"approx": "#ff7f0e", "exact": "#1f77b4"}
+# Sideways offset of each mode's error bars [points], so that the approximate
+# and exact bars at one x stay apart.
+MODE_OFFSETS_PT = {"approx": -4.0, "exact": 4.0}
 MODE_LABELS = {"approx": "approximate", "exact": "exact",
                "total": "total (plan run)"}
 
@@ -59,7 +75,9 @@ try:
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    from mpl_toolkits.mplot3d.art3d import Line3DCollection
+    from matplotlib.patches import Patch
+    from matplotlib.transforms import ScaledTranslation
+    from mpl_toolkits.mplot3d.art3d import Line3DCollection, Poly3DCollection
     import numpy as np
 except ImportError as e:  # pragma: no cover - environment problem
     sys.stderr.write(
@@ -148,6 +166,47 @@ def read_json(path):
     return value
 
 
+def read_obj(path):
+    """mesh.obj as SceneObj writes it: `v x y z` lines, then `f a b c` lines
+    (1-based) under `g inspected` / `g obstacle`. Returns a dict group ->
+    array of triangles (n x 3 x 3 corner coordinates)."""
+    vertices = []
+    faces = {}
+    group = "inspected"
+    with open(path) as f:
+        for line_number, line in enumerate(f, start=1):
+            words = line.split()
+            if not words or words[0].startswith("#"):
+                continue
+            if words[0] == "v":
+                try:
+                    vertex = [float(w) for w in words[1:4]]
+                except ValueError:
+                    vertex = []
+                if len(vertex) != 3:
+                    raise InputProblem("%s, line %d: expected 'v x y z'" %
+                                       (path, line_number))
+                vertices.append(vertex)
+            elif words[0] == "g":
+                group = words[1] if len(words) > 1 else "inspected"
+            elif words[0] == "f":
+                try:
+                    corners = [int(w.split("/")[0]) - 1 for w in words[1:]]
+                except ValueError:
+                    corners = []
+                if len(corners) < 3 or min(corners) < 0 or \
+                        max(corners) >= len(vertices):
+                    raise InputProblem(
+                        "%s, line %d: expected 'f a b c' with vertex "
+                        "numbers 1 to %d" % (path, line_number, len(vertices)))
+                # A polygon becomes a fan of triangles.
+                for k in range(1, len(corners) - 1):
+                    faces.setdefault(group, []).append(
+                        (corners[0], corners[k], corners[k + 1]))
+    points = np.asarray(vertices, dtype=float).reshape(-1, 3)
+    return {g: points[np.asarray(t, dtype=int)] for g, t in faces.items()}
+
+
 def lookup(obj, *keys):
     """obj[k1][k2]...; None when any level is missing or not an object."""
     for key in keys:
@@ -216,9 +275,12 @@ def draw_structure(data, figdir, name):
         ax.scatter(*points[~observed].T, s=30, c=UNOBSERVABLE_COLOUR,
                    marker="x", depthshade=False,
                    label="unobservable (%d)" % (~observed).sum())
-    set_equal_3d(ax, points)
+    obstacles = draw_obstacles(ax, data)
+    set_equal_3d(ax, with_obstacles(points, data))
     ax.set_title(title(name, "%d structure nodes" % len(points)))
-    ax.legend(loc="upper left")
+    legend(ax, obstacle_legend(obstacles), loc="upper left")
+    log("structure.png", "%d structure nodes (%d unobservable), %d obstacle "
+        "triangles" % (len(points), (~observed).sum(), obstacles))
     return save(fig, figdir, "structure.png")
 
 
@@ -226,6 +288,53 @@ def faint_structure(ax, data):
     if data.get("structure") is not None:
         ax.scatter(*xyz(data["structure"]).T, s=1, c="0.6", alpha=0.25,
                    depthshade=False)
+
+
+def obstacle_triangles(data):
+    """The obstacle triangles of mesh.obj (n x 3 x 3), or None."""
+    mesh = data.get("mesh")
+    if mesh is None or len(mesh.get("obstacle", [])) == 0:
+        return None
+    return mesh["obstacle"]
+
+
+def draw_obstacles(ax, data):
+    """The obstacle triangles, muted; returns how many were drawn."""
+    triangles = obstacle_triangles(data)
+    if triangles is None:
+        return 0
+    ax.add_collection3d(Poly3DCollection(
+        triangles, facecolors=OBSTACLE_FACE, edgecolors=OBSTACLE_EDGE,
+        linewidths=0.2, alpha=0.25))
+    return len(triangles)
+
+
+def obstacle_legend(count):
+    """A legend entry for the obstacle triangles (a collection in a 3D axes
+    has no usable legend handle of its own)."""
+    if count == 0:
+        return []
+    return [Patch(facecolor=OBSTACLE_FACE, edgecolor=OBSTACLE_EDGE,
+                  alpha=0.5, label="obstacle (%d triangles)" % count)]
+
+
+def with_obstacles(points, data):
+    """`points` plus the obstacle corners, for the axis limits."""
+    triangles = obstacle_triangles(data)
+    if triangles is None:
+        return points
+    return np.vstack([points, triangles.reshape(-1, 3)])
+
+
+def legend(ax, extra, **kwargs):
+    handles, _ = ax.get_legend_handles_labels()
+    handles = handles + extra
+    if handles:
+        ax.legend(handles=handles, **kwargs)
+
+
+def log(figure, what):
+    print("%s: %s" % (figure, what))
 
 
 def node_positions(table):
@@ -256,14 +365,19 @@ def draw_roadmap(data, figdir, name):
                                                  linewidths=0.5, alpha=0.6))
     ax.scatter(*points.T, s=12, c="k", depthshade=False,
                label="%d roadmap nodes" % len(points))
+    obstacles = draw_obstacles(ax, data)
     everything = points
     if data.get("structure") is not None:
         everything = np.vstack([points, xyz(data["structure"])])
-    set_equal_3d(ax, everything)
+    set_equal_3d(ax, with_obstacles(everything, data))
     what = "roadmap, %d nodes" % len(points)
     if edges is not None:
         what += ", %d edges" % len(pairs)
     ax.set_title(title(name, what))
+    if obstacles:
+        legend(ax, obstacle_legend(obstacles), loc="upper left")
+    log("roadmap.png", "%d roadmap nodes, %d edges, %d obstacle triangles" %
+        (len(points), len(pairs), obstacles))
     return save(fig, figdir, "roadmap.png")
 
 
@@ -285,9 +399,11 @@ def draw_walk(data, figdir, name):
     walks = data["walks"]  # list of (mode, table), approx first
     fig = plt.figure(figsize=(6.5 * len(walks), 6))
     summary = data.get("summary") or {}
+    drawn = []
     for index, (mode, walk) in enumerate(walks):
         ax = fig.add_subplot(1, len(walks), index + 1, projection="3d")
         faint_structure(ax, data)
+        obstacles = draw_obstacles(ax, data)
         points = xyz(walk)
         steps = walk["step"]
         kinds = walk_kinds(data, mode, steps[1:])
@@ -309,7 +425,7 @@ def draw_walk(data, figdir, name):
         everything = points
         if data.get("structure") is not None:
             everything = np.vstack([points, xyz(data["structure"])])
-        set_equal_3d(ax, everything)
+        set_equal_3d(ax, with_obstacles(everything, data))
         cost = walk["length_m"][-1] if len(walk["length_m"]) else math.nan
         what = "%s walk: %.1f m, %d steps" % (MODE_LABELS.get(mode, mode),
                                               cost, len(segments))
@@ -317,8 +433,12 @@ def draw_walk(data, figdir, name):
         if isinstance(subtours, int):
             what += ", %d subtour%s" % (subtours, "" if subtours == 1 else "s")
         ax.set_title(title(name, what), fontsize=10)
-        ax.legend(loc="upper left", fontsize=8)
+        legend(ax, obstacle_legend(obstacles), loc="upper left",
+               fontsize=8)
+        drawn.append("%s %d steps" % (mode, len(segments)))
     fig.tight_layout()
+    log("walk.png", "%s, %d obstacle triangles" % (", ".join(drawn),
+                                                    obstacles))
     return save(fig, figdir, "walk.png")
 
 
@@ -360,6 +480,7 @@ def draw_coverage(data, figdir, name):
     ax.legend(loc="lower right")
     ax.set_title(title(name, "coverage during roadmap growth"))
     fig.tight_layout()
+    log("coverage.png", "%d trace points" % len(seconds))
     return save(fig, figdir, "coverage.png")
 
 
@@ -384,11 +505,16 @@ def draw_sweeps(data, figdir, name):
     # cell, it is not a parameter).
     parameters = [p for p in header[:header.index("status")]
                   if p not in ("id", "cell")]
-    # Failed and missing cells have no results; other statuses count.
+    # Failed and missing cells have no results; other statuses count. The
+    # ones left out are named, on stderr and on every sweep figure.
+    left_out = [r for r in rows if r["status"] in ("failed", "missing")]
     rows = [r for r in rows if r["status"] not in ("failed", "missing")]
     if not rows:
         raise InputProblem("%s: no cell with results (every status is "
                            "failed or missing)" % path)
+    left_out_text = describe_left_out(left_out, parameters)
+    if left_out:
+        note("sweep figures leave out %s" % left_out_text)
     replicate = [p for p in parameters if p in ("seed", "seeds", "run")]
     swept = [p for p in parameters
              if p not in replicate and len({r[p] for r in rows}) > 1]
@@ -422,6 +548,7 @@ def draw_sweeps(data, figdir, name):
         else:
             positions = list(range(len(values)))
         fig, axes = plt.subplots(1, 2, figsize=(11, 4.5))
+        series = set()
         for ax, columns, ylabel in ((axes[0], cost_columns, "cost [m]"),
                                     (axes[1], time_columns, "time [s]")):
             for mode, column in columns:
@@ -439,9 +566,16 @@ def draw_sweeps(data, figdir, name):
                     highs.append(max(ys) - median)
                 if not xs:
                     continue
+                # Offset in points, not data units: the bars stay apart
+                # whatever the axis range or scale.
+                shift = ScaledTranslation(
+                    MODE_OFFSETS_PT.get(mode, 0.0) / 72.0, 0,
+                    fig.dpi_scale_trans)
                 ax.errorbar(xs, medians, yerr=[lows, highs], marker="o",
                             capsize=3, color=MODE_COLOURS.get(mode, "k"),
-                            label=MODE_LABELS.get(mode, column))
+                            label=MODE_LABELS.get(mode, column),
+                            transform=ax.transData + shift)
+                series.add(mode)
             ax.set_xlabel(parameter)
             ax.set_ylabel(ylabel)
             if not numeric:
@@ -455,10 +589,37 @@ def draw_sweeps(data, figdir, name):
             " and ".join((replicate or ["cells"]) + others))
         fig.suptitle(title(name, "sweep of %s (%s)" % (parameter, spread)),
                      fontsize=11)
-        fig.tight_layout()
-        written.append(save(fig, figdir,
-                            "sweep_%s.png" % safe_file_part(parameter)))
+        if left_out:
+            fig.text(0.5, 0.01, "left out: " + left_out_text, ha="center",
+                     va="bottom", fontsize=8, color=UNOBSERVABLE_COLOUR,
+                     wrap=True)
+            fig.tight_layout(rect=(0, 0.05, 1, 1))
+        else:
+            fig.tight_layout()
+        figure = "sweep_%s.png" % safe_file_part(parameter)
+        offsets = ", ".join("%s %+g pt" % (m, MODE_OFFSETS_PT[m])
+                            for m in ("approx", "exact") if m in series)
+        log(figure, "%d values of %s, %d of %d cells%s%s" % (
+            len(values), parameter, len(rows), len(rows) + len(left_out),
+            " (bars offset: %s)" % offsets if offsets else "",
+            " (left out: %s)" % left_out_text if left_out else ""))
+        written.append(save(fig, figdir, figure))
     return written
+
+
+def describe_left_out(cells, parameters):
+    """'2 cells: 004 failed (k=10, seed=2), 007 missing (k=20, seed=1)'."""
+    if not cells:
+        return ""
+    parts = []
+    for r in cells:
+        values = ", ".join("%s=%s" % (p, r[p]) for p in parameters
+                           if p not in ("id", "cell"))
+        cell = r.get("id") or r.get("cell") or "?"
+        parts.append("%s %s%s" % (cell, r["status"],
+                                  " (%s)" % values if values else ""))
+    return "%d cell%s: %s" % (len(cells), "" if len(cells) == 1 else "s",
+                              ", ".join(parts))
 
 
 def read_sweep(path):
@@ -530,6 +691,7 @@ def main(argv):
         problems.append("%s: no such summary file (--summary)" % args.summary)
     load("summary", os.path.abspath(args.summary) if args.summary
          else "summary.json", read_json)
+    load("mesh", "mesh.obj", read_obj)
     load("structure", "structure_nodes.csv",
          lambda p: read_table(p, ["node", "x", "y", "z", "observed"]))
     load("roadmap_nodes", "roadmap_nodes.csv",

@@ -241,4 +241,108 @@ TEST(PlotCli, MalformedFileIsBadInputNamingItButTheRestIsDrawn) {
   EXPECT_FALSE(fs::exists(dir.path() / "figures" / "coverage.png"));
 }
 
+// mesh.obj as SceneObj writes it: a unit square inspected (2 triangles) and
+// a closed box obstacle (12 triangles) beside it.
+void WriteMeshObj(const TempDir& dir) {
+  std::string obj = "# coverwalk scene: 12 vertices, 14 triangles\n";
+  obj += "v -1 -1 0\nv 1 -1 0\nv 1 1 0\nv -1 1 0\n";
+  for (int k = 0; k < 8; ++k) {
+    obj += "v " + std::to_string(4 + (k & 1)) + " " +
+           std::to_string((k >> 1) & 1) + " " + std::to_string(k >> 2) + "\n";
+  }
+  obj += "g inspected\nf 1 2 3\nf 1 3 4\ng obstacle\n";
+  // The box's corners are vertices 5..12 (corner k at 5 + k).
+  const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6},
+                            {0, 1, 4}, {1, 5, 4}, {2, 6, 3}, {3, 6, 7},
+                            {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  for (const auto& f : faces) {
+    obj += "f " + std::to_string(5 + f[0]) + " " + std::to_string(5 + f[1]) +
+           " " + std::to_string(5 + f[2]) + "\n";
+  }
+  dir.Write("mesh.obj", obj);
+}
+
+TEST(PlotCli, ObstacleTrianglesOfMeshObjAreDrawnInTheSceneFigures) {
+  TempDir dir;
+  WritePlanFolder(dir);
+  WriteMeshObj(dir);
+  const RunResult run = Coverwalk("plot " + ShellQuote(dir.path().string()));
+  SKIP_WITHOUT_MATPLOTLIB(run);
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.out,
+                       "structure.png: 4 structure nodes (1 unobservable), "
+                       "12 obstacle triangles\n"))
+      << Describe(run);
+  EXPECT_TRUE(Contains(run.out,
+                       "roadmap.png: 3 roadmap nodes, 3 edges, 12 obstacle "
+                       "triangles\n"))
+      << Describe(run);
+  EXPECT_TRUE(Contains(run.out,
+                       "walk.png: approx 4 steps, exact 3 steps, 12 obstacle "
+                       "triangles\n"))
+      << Describe(run);
+  for (const std::string& figure : kPlanFigures) {
+    EXPECT_EQ(PngProblem(dir.path() / "figures" / figure), "") << figure;
+  }
+  // Without mesh.obj nothing is drawn for obstacles.
+  fs::remove(dir.path() / "mesh.obj");
+  const RunResult bare = Coverwalk("plot " + ShellQuote(dir.path().string()));
+  ASSERT_EQ(bare.exit_code, 0) << Describe(bare);
+  EXPECT_TRUE(Contains(bare.out, "(1 unobservable), 0 obstacle triangles\n"))
+      << Describe(bare);
+}
+
+TEST(PlotCli, MalformedMeshObjIsBadInputNamingTheLine) {
+  TempDir dir;
+  WritePlanFolder(dir);
+  dir.Write("mesh.obj", "v 0 0 0\nv 1 0 0\ng obstacle\nf 1 2 3\n");
+  const RunResult run = Coverwalk("plot " + ShellQuote(dir.path().string()));
+  SKIP_WITHOUT_MATPLOTLIB(run);
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "mesh.obj, line 4")) << Describe(run);
+  EXPECT_EQ(PngProblem(dir.path() / "figures" / "structure.png"), "");
+}
+
+// The sweep of SweepFolderGivesOneFigurePerSweptParameter: cell c4 failed.
+const char kSweepResults[] =
+    "id,samples,spacing,lp,seed,status,error,name,approx_cost,"
+    "exact_cost,exact_status,total_seconds\n"
+    "c0,100,0.5,clp,1,ok,,tiny,540,530,optimal,0.7\n"
+    "c1,100,0.5,clp,2,ok,,tiny,560,531,optimal,0.8\n"
+    "c2,200,0.5,clp,1,ok,,tiny,520,510,optimal,1.4\n"
+    "c3,200,0.5,clp,2,ok,,tiny,525,,time_limit,1.5\n"
+    "c4,100,1.0,clp,1,failed,exit 1,tiny,,,,\n"
+    "c5,100,1.0,clp,2,ok,,tiny,500,490,optimal,0.3\n";
+
+TEST(PlotCli, SweepFiguresNameTheFailedCellsTheyLeaveOut) {
+  TempDir dir;
+  dir.Write("results.csv", kSweepResults);
+  const RunResult run = Coverwalk("plot " + ShellQuote(dir.path().string()));
+  SKIP_WITHOUT_MATPLOTLIB(run);
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  const std::string left_out =
+      "1 cell: c4 failed (samples=100, spacing=1.0, lp=clp, seed=1)";
+  EXPECT_TRUE(Contains(run.err, "note: sweep figures leave out " + left_out))
+      << Describe(run);
+  for (const char* figure : {"sweep_samples.png", "sweep_spacing.png"}) {
+    EXPECT_TRUE(Contains(run.out, std::string(figure) + ": 2 values of "))
+        << Describe(run);
+  }
+  EXPECT_TRUE(Contains(run.out, "5 of 6 cells")) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "(left out: " + left_out + ")"))
+      << Describe(run);
+}
+
+TEST(PlotCli, SweepFiguresSetTheApproxAndExactBarsApart) {
+  TempDir dir;
+  dir.Write("results.csv", kSweepResults);
+  const RunResult run = Coverwalk("plot " + ShellQuote(dir.path().string()));
+  SKIP_WITHOUT_MATPLOTLIB(run);
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.out,
+                       "sweep_spacing.png: 2 values of spacing, 5 of 6 cells "
+                       "(bars offset: approx -4 pt, exact +4 pt)"))
+      << Describe(run);
+}
+
 }  // namespace
