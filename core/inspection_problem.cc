@@ -17,11 +17,15 @@ std::vector<Vec3> NodePositions(const Structure& structure) {
 
 }  // namespace
 
+double DefaultStartPitch(const CspaceBox& box) {
+  return std::clamp(-kPi / 2.0, box.min_pitch, box.max_pitch);
+}
+
 Configuration InspectionProblem::DefaultStart() const {
   const CspaceBox& box = cspace();
   const Aabb bounds = scene_->Bounds();
   Configuration q;
-  q.pitch = std::clamp(-kPi / 2.0, box.min_pitch, box.max_pitch);
+  q.pitch = DefaultStartPitch(box);
   const double radius = validator_->vehicle().radius;
   for (int k = 0; k <= 40; ++k) {
     q.position = Vec3(bounds.Center().x(), bounds.Center().y(),

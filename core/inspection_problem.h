@@ -16,6 +16,12 @@
 
 namespace coverwalk {
 
+// The sonar pitch of a start that does not give one [rad]: straight down
+// (-pi/2), clamped to the box's pitch range. The automatic start and a
+// config's start without pitch_deg both use it, so that a start that only
+// fixes the position plans the same walk as the automatic one there.
+double DefaultStartPitch(const CspaceBox& box);
+
 class InspectionProblem {
  public:
   // `cspace` defaults to the scene's bounding box grown by the sonar's
@@ -41,9 +47,9 @@ class InspectionProblem {
 
   // A collision-free start configuration inside the box, for configs that
   // give none: the first free one of (1) points above the centre of the
-  // scene's top face, 0.5 m apart upward from one vehicle radius, sonar
-  // pitched down (clamped to the box's pitch range); (2) the first 10000
-  // Sobol samples of the box (seed 0). Throws InputError when none is free.
+  // scene's top face, 0.5 m apart upward from one vehicle radius, pitch
+  // DefaultStartPitch(box); (2) the first 10000 Sobol samples of the box
+  // (seed 0). Throws InputError when none is free.
   Configuration DefaultStart() const;
 
   // The default box: scene bounds grown by `margin` [m], pitch +-90 deg.

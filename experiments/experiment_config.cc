@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "core/inspection_problem.h"
 #include "experiments/config_reader.h"
 
 namespace coverwalk {
@@ -175,6 +176,7 @@ std::optional<Configuration> ReadStart(ConfigMap& root,
   if (!map) return std::nullopt;
   Configuration start;
   start.position = ToVec3(map->Require("position").AsDoubleArray<3>());
+  start.pitch = DefaultStartPitch(cspace ? *cspace : CspaceBox());
   double deg = 0.0;
   if (map->Read("pitch_deg", &deg, Range::Closed(-90, 90))) {
     start.pitch = PitchFromDeg(deg);

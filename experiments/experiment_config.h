@@ -68,10 +68,13 @@
 //     min_pitch_deg: -90         # -90 <= x <= 90
 //     max_pitch_deg: 90
 //   start:                       # optional start configuration q0
-//     position: [x, y, z]        # m, required in the section; inside cspace
-//     pitch_deg: 0               # sonar pitch, -90 <= x <= 90
-//                                # (absent: found automatically, see
+//                                # (section absent: found automatically, see
 //                                # InspectionProblem::DefaultStart)
+//     position: [x, y, z]        # m, required in the section; inside cspace
+//     pitch_deg: -90             # sonar pitch, -90 <= x <= 90; default
+//                                # straight down (-90) as the automatic
+//                                # start, clamped to cspace's pitch range
+//                                # (DefaultStartPitch)
 //   planner:                     # the roadmap (core/roadmap_builder.h)
 //     k: 10                      # nearest neighbours per sample
 //     missing_view_fraction: 0.05  # eps: below it, ADD_MISSING_VIEW

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/inspection_problem.h"
 #include "experiments/scene_builder.h"
 #include "tests/test_support.h"
 
@@ -350,6 +351,26 @@ TEST(ExperimentConfig, CropAndBoxesNeedMinBelowMax) {
   EXPECT_EQ(LoadError("structure:\n  parts:\n    - mesh: x.stl\n"
                       "      crop: {min: [0, 0, 0]}\n"),
             "CONFIG: structure.parts[0].crop.max: missing required key");
+}
+
+TEST(ExperimentConfig, StartWithoutPitchLooksStraightDownAsTheAutomaticStart) {
+  TempDir dir;
+  const ExperimentConfig config =
+      LoadWith(dir, "start: {position: [0, 0, 8]}\n");
+  ASSERT_TRUE(config.start.has_value());
+  EXPECT_DOUBLE_EQ(config.start->pitch, -kPi / 2);
+  EXPECT_DOUBLE_EQ(config.start->pitch, DefaultStartPitch(CspaceBox()));
+  // Clamped to the box's pitch range, as the automatic start is.
+  const ExperimentConfig clamped = LoadWith(
+      dir,
+      "cspace: {min: [-20, -20, -20], max: [20, 20, 20], min_pitch_deg: -30}\n"
+      "start: {position: [0, 0, 8]}\n");
+  ASSERT_TRUE(clamped.start.has_value());
+  EXPECT_DOUBLE_EQ(clamped.start->pitch, -kPi / 6);
+  // A pitch given is kept.
+  const ExperimentConfig given =
+      LoadWith(dir, "start: {position: [0, 0, 8], pitch_deg: 0}\n");
+  EXPECT_DOUBLE_EQ(given.start->pitch, 0.0);
 }
 
 TEST(ExperimentConfig, StartOutsideTheCspaceBoxIsAnError) {

@@ -374,6 +374,23 @@ TEST(PlanCli, StartInsideTheStructureExitsTwoNamingTheStart) {
   EXPECT_FALSE(fs::exists(dir / "summary.json"));
 }
 
+TEST(PlanCli, AStartGivingOnlyThePositionPlansTheAutomaticStartsWalk) {
+  TempDir tmp;
+  const fs::path automatic = tmp.path() / "automatic";
+  const fs::path given = tmp.path() / "given";
+  const RunResult run_a = Plan(SourcePath("configs/sphere.yaml"), automatic);
+  ASSERT_EQ(run_a.exit_code, 0) << Describe(run_a);
+  // The automatic start on the sphere: above its top, (0, 0, 6.5).
+  ASSERT_TRUE(Contains(run_a.err, "start (0, 0, 6.5)")) << run_a.err;
+  const RunResult run_b = Plan(SourcePath("configs/sphere.yaml"), given,
+                               "--set 'start.position=[0,0,6.5]'");
+  ASSERT_EQ(run_b.exit_code, 0) << Describe(run_b);
+  // Same pitch (straight down), same walk.
+  EXPECT_EQ(ReadAll(given / "walk.csv"), ReadAll(automatic / "walk.csv"));
+  EXPECT_EQ(JsonField(ReadAll(given / "summary.json"), "exact.cost"),
+            JsonField(ReadAll(automatic / "summary.json"), "exact.cost"));
+}
+
 TEST(PlanCli, StartInCollisionExitsTwoNamingTheStart) {
   TempDir tmp;
   const fs::path dir = tmp.path() / "collision";
