@@ -1,7 +1,10 @@
 # Six randomly placed 1 m cubes (Englot & Hover 2010): each face has its four
 # corners and its centre, 5 nodes and 4 triangles, so at spacing 0 (the mesh
 # vertices) there are 6 * 14 = 84 structure nodes on 6 * 24 = 144 triangles.
-# The placement is a function of `seed` only.
+# The placement is a function of a seed only: the part's own `seed:` when it
+# gives one, else the run's (the `seed` below, which `--seed` replaces), as
+# here, so every seed of a sweep plans on its own six cubes. Give the part a
+# `seed: N` to keep one placement whatever the run's seed.
 seed: 1
 
 structure:
@@ -13,7 +16,6 @@ structure:
       edge: 1           # m
       region: {min: [-5, -5, -5], max: [5, 5, 5]}   # m, cube centres
       min_gap: 1        # m between cube surfaces
-      seed: 1
 
 vehicle:
   radius: 1.0

@@ -57,7 +57,10 @@ struct RandomCubesOptions {
   // Cube centres are drawn uniformly in this box [m].
   Aabb region = Aabb(Vec3(-5, -5, -5), Vec3(5, 5, 5));
   double min_gap = 1.0;           // m between any two cubes' surfaces (>= 0)
-  uint64_t seed = 1;              // placement is a function of the seed only
+  uint64_t seed = 1;              // placement is a function of the seed
+                                  // only (an experiment config's cubes part
+                                  // defaults it to the run's seed:
+                                  // experiments/experiment_config.h)
   int max_tries = 10000;          // draws before giving up (InputError)
 
   bool IsValid(std::string* error) const;

@@ -202,12 +202,14 @@ void ReadSphere(ConfigMap& map, UvSphereOptions* sphere) {
   if (map.Read("center", &center)) sphere->center = ToVec3(center);
 }
 
-void ReadCubes(ConfigMap& map, RandomCubesOptions* cubes) {
+void ReadCubes(ConfigMap& map, RandomCubesOptions* cubes,
+               std::optional<uint64_t>* seed) {
   map.Read("count", &cubes->count, Range::AtLeast(1));
   map.Read("edge", &cubes->edge, Range::Above(0));
   if (map.Has("region")) cubes->region = ReadBox(map, "region");
   map.Read("min_gap", &cubes->min_gap, Range::AtLeast(0));
-  map.Read("seed", &cubes->seed);
+  uint64_t value = 0;
+  if (map.Read("seed", &value)) *seed = value;
   map.Read("max_tries", &cubes->max_tries, Range::AtLeast(1));
 }
 
@@ -274,7 +276,7 @@ PartConfig ReadPart(const ConfigValue& entry,
     PartConfig scratch;
     ReadMeshOnlyKeys(map, &scratch);
     ReadSphere(map, &scratch.sphere);
-    ReadCubes(map, &scratch.cubes);
+    ReadCubes(map, &scratch.cubes, &scratch.cubes_seed);
     ReadTubes(map, &scratch.tubes);
     map.Finish();
     throw map.Error(
@@ -308,7 +310,7 @@ PartConfig ReadPart(const ConfigValue& entry,
       ReadSphere(map, &part.sphere);
       break;
     case ProceduralKind::kCubes:
-      ReadCubes(map, &part.cubes);
+      ReadCubes(map, &part.cubes, &part.cubes_seed);
       break;
     case ProceduralKind::kTubes:
       ReadTubes(map, &part.tubes);
@@ -392,6 +394,13 @@ const char* ProceduralKindName(ProceduralKind kind) {
       return "tubes";
   }
   return "unknown";
+}
+
+RandomCubesOptions CubesOptionsFor(const ExperimentConfig& config,
+                                   const PartConfig& part) {
+  RandomCubesOptions cubes = part.cubes;
+  cubes.seed = part.cubes_seed.value_or(config.seed);
+  return cubes;
 }
 
 Eigen::Isometry3d PartTransform(const Vec3& translate, const Vec3& rotate_deg) {

@@ -37,7 +37,10 @@
 //         edge: 1                # cubes: m
 //         region: {min: [-5, -5, -5], max: [5, 5, 5]}  # cubes: m, centres
 //         min_gap: 1             # cubes: m between cube surfaces
-//         seed: 1                # cubes: placement seed
+//         seed: 1                # cubes: placement seed; default: the
+//                                # run's seed (top-level seed, --seed), so
+//                                # a seed sweep draws new cubes; give it
+//                                # to keep one placement for every run
 //         max_tries: 10000       # cubes: draws before giving up
 //         tubes: 4               # tubes: >= 2
 //         size: 10               # tubes: m, extent of the weave
@@ -148,8 +151,11 @@ struct PartConfig {
   // used).
   std::optional<ProceduralKind> procedural;
   UvSphereOptions sphere;
-  RandomCubesOptions cubes;
+  RandomCubesOptions cubes;  // its `seed` is not used: see cubes_seed
   InterwovenTubesOptions tubes;
+  // cubes: the part's own placement seed; absent: the run's seed
+  // (CubesOptionsFor).
+  std::optional<uint64_t> cubes_seed;
 
   // scale, transform (from translate and rotate_deg), crop, sub-meshes and
   // cleaning. Procedural parts use scale and transform only.
@@ -185,6 +191,12 @@ ExperimentConfig LoadExperimentConfig(
 // One inspected part loaded from `mesh_path` with every default (name = the
 // file stem). The file itself is read later, by BuildScene.
 ExperimentConfig MeshFileExperimentConfig(const std::string& mesh_path);
+
+// The options a cubes part is built with: `part.cubes` with the part's own
+// seed (cubes_seed) or, when it gives none, the run's (config.seed, which
+// --seed replaces).
+RandomCubesOptions CubesOptionsFor(const ExperimentConfig& config,
+                                   const PartConfig& part);
 
 // Rz(yaw) * Ry(pitch) * Rx(roll) from degrees, then the translation:
 // p -> translate + R p.

@@ -39,7 +39,8 @@ std::string Join(const std::vector<std::string>& items) {
   return out;
 }
 
-std::string DescribeProcedural(const PartConfig& part) {
+std::string DescribeProcedural(const ExperimentConfig& config,
+                               const PartConfig& part) {
   switch (*part.procedural) {
     case ProceduralKind::kSphere:
       return "procedural sphere (radius " + Num(part.sphere.radius) + " m, " +
@@ -48,7 +49,8 @@ std::string DescribeProcedural(const PartConfig& part) {
     case ProceduralKind::kCubes:
       return "procedural cubes (" + std::to_string(part.cubes.count) +
              " of edge " + Num(part.cubes.edge) + " m, seed " +
-             std::to_string(part.cubes.seed) + ")";
+             std::to_string(CubesOptionsFor(config, part).seed) +
+             (part.cubes_seed ? "" : ", the run's") + ")";
     case ProceduralKind::kTubes:
       return "procedural tubes (" + std::to_string(part.tubes.tubes) +
              " tubes, size " + Num(part.tubes.size) + " m, tube radius " +
@@ -65,13 +67,14 @@ void Line(std::ostream& out, const std::string& label,
   out << "  " << padded << value << "\n";
 }
 
-void FormatPart(std::ostream& out, size_t index, const PartConfig& part,
+void FormatPart(std::ostream& out, size_t index,
+                const ExperimentConfig& config, const PartConfig& part,
                 const LoadedMesh& loaded) {
   const MeshCleaningReport& c = loaded.cleaning;
   const MeshTopologyReport& t = loaded.topology;
   out << "part " << index << ": " << part.name << "\n";
   if (part.is_procedural()) {
-    Line(out, "source", DescribeProcedural(part));
+    Line(out, "source", DescribeProcedural(config, part));
   } else {
     Line(out, "file", part.mesh_path);
     if (loaded.submesh_names.size() > 1) {
@@ -125,7 +128,7 @@ std::string FormatMeshInfo(const ExperimentConfig& config,
   const Scene& scene = *built.scene;
   if (!quiet) {
     for (size_t i = 0; i < config.parts.size(); ++i) {
-      FormatPart(out, i, config.parts[i], built.parts[i]);
+      FormatPart(out, i, config, config.parts[i], built.parts[i]);
       out << "\n";
     }
   }

@@ -50,7 +50,7 @@ LoadedMesh BuildProceduralPart(const ExperimentConfig& config,
         mesh = MakeUvSphere(part.sphere);
         break;
       case ProceduralKind::kCubes:
-        mesh = MakeRandomCubes(part.cubes);
+        mesh = MakeRandomCubes(CubesOptionsFor(config, part));
         break;
       case ProceduralKind::kTubes:
         mesh = MakeInterwovenTubes(part.tubes);

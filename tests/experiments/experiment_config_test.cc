@@ -97,7 +97,9 @@ TEST(ExperimentConfig, ProceduralDefaultsAreTheCoreStructDefaults) {
   EXPECT_EQ(c.cubes.region.min, cubes.region.min);
   EXPECT_EQ(c.cubes.region.max, cubes.region.max);
   EXPECT_EQ(c.cubes.min_gap, cubes.min_gap);
-  EXPECT_EQ(c.cubes.seed, cubes.seed);
+  // No seed of its own: the run's.
+  EXPECT_FALSE(c.cubes_seed.has_value());
+  EXPECT_EQ(CubesOptionsFor(config, c).seed, config.seed);
   EXPECT_EQ(c.cubes.max_tries, cubes.max_tries);
   const InterwovenTubesOptions tubes;
   const PartConfig& t = config.parts[1];
@@ -198,7 +200,8 @@ TEST(ExperimentConfig, ReadsEverySection) {
   EXPECT_EQ(cubes.cubes.edge, 2.0);
   EXPECT_EQ(cubes.cubes.region.min, Vec3(-10, -10, -10));
   EXPECT_EQ(cubes.cubes.min_gap, 0.5);
-  EXPECT_EQ(cubes.cubes.seed, 7u);
+  EXPECT_EQ(cubes.cubes_seed, std::optional<uint64_t>(7));
+  EXPECT_EQ(CubesOptionsFor(config, cubes).seed, 7u);
   EXPECT_EQ(cubes.cubes.max_tries, 50);
 
   const PartConfig& tubes = config.parts[3];
@@ -351,6 +354,30 @@ TEST(ExperimentConfig, CropAndBoxesNeedMinBelowMax) {
   EXPECT_EQ(LoadError("structure:\n  parts:\n    - mesh: x.stl\n"
                       "      crop: {min: [0, 0, 0]}\n"),
             "CONFIG: structure.parts[0].crop.max: missing required key");
+}
+
+TEST(ExperimentConfig, CubesWithoutASeedArePlacedByTheRunsSeed) {
+  TempDir dir;
+  const std::string path = dir.Write(
+      "cubes.yaml",
+      "seed: 5\nstructure:\n  parts:\n    - procedural: cubes\n"
+      "    - procedural: cubes\n      seed: 7\n"
+      "      region: {min: [20, 20, 20], max: [30, 30, 30]}\n");
+  ExperimentConfig config = LoadExperimentConfig(path);
+  EXPECT_EQ(CubesOptionsFor(config, config.parts[0]).seed, 5u);
+  EXPECT_EQ(CubesOptionsFor(config, config.parts[1]).seed, 7u);
+  // --seed replaces config.seed: the first part follows, the second keeps
+  // its own.
+  config.seed = 9;
+  EXPECT_EQ(CubesOptionsFor(config, config.parts[0]).seed, 9u);
+  EXPECT_EQ(CubesOptionsFor(config, config.parts[1]).seed, 7u);
+  // The scene is built with those seeds.
+  const BuiltScene built = BuildScene(config);
+  RandomCubesOptions first = config.parts[0].cubes;
+  first.seed = 9;
+  const TriangleMesh expected = MakeRandomCubes(first);
+  ASSERT_GE(built.scene->mesh().num_vertices(), expected.num_vertices());
+  EXPECT_EQ(built.parts[0].mesh.vertices, expected.vertices);
 }
 
 TEST(ExperimentConfig, StartWithoutPitchLooksStraightDownAsTheAutomaticStart) {

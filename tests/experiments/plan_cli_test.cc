@@ -304,6 +304,22 @@ TEST(PlanCli, SameConfigAndSeedGiveIdenticalResults) {
   }
 }
 
+TEST(PlanCli, SeedPlacesTheCubesUnlessThePartGivesItsOwn) {
+  TempDir tmp;
+  auto nodes = [&](const std::string& name, const std::string& extra) {
+    const fs::path dir = tmp.path() / name;
+    const RunResult run = Plan(SourcePath("configs/cubes.yaml"), dir,
+                               "--mode approx " + extra);
+    EXPECT_EQ(run.exit_code, 0) << Describe(run);
+    return ReadAll(dir / "structure_nodes.csv");
+  };
+  const std::string seed1 = nodes("seed1", "--seed 1");
+  const std::string seed2 = nodes("seed2", "--seed 2");
+  EXPECT_NE(seed1, seed2);  // new cubes for a new seed
+  // A part seed wins over the run's.
+  EXPECT_EQ(nodes("own", "--seed 2 --set structure.parts[0].seed=1"), seed1);
+}
+
 TEST(PlanCli, BareMeshFilePlansWithDefaults) {
   TempDir tmp;
   const fs::path dir = tmp.path() / "cube";
