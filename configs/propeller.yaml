@@ -11,10 +11,15 @@ structure:
       role: inspect
       mesh: ../../shared/meshes/propeller_4blade_shaft_bladex.stl
       scale: 0.02              # file mm -> m, scaled x20
-      # keep the hub and blades (x > -100 mm in the file = -2 m here)
+      # keep the hub and blades (x > -100 mm in the file = -2 m here). The
+      # cut leaves a shaft stub open at its end: every run warns "open
+      # mesh: 22 boundary edges", the ring of the cut, and that is expected.
       crop: {min: [-2, -100, -100], max: [100, 100, 100]}
-      # 20 duplicate triangles are reversed copies forming zero-thickness
-      # flaps at the blade roots: cancelling both members closes the mesh.
+      # 20 triangles are reversed copies of others, zero-thickness flaps at
+      # the blade roots: cancelling both members of each pair (40 triangles)
+      # leaves the whole file's mesh closed and manifold; keeping one of
+      # each would add 25 boundary and 5 non-manifold edges. (The cut above
+      # then opens it at the shaft only.)
       cancel_opposite_pairs: true
 
 vehicle:

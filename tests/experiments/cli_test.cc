@@ -227,4 +227,19 @@ TEST(CoverwalkCli, MeshInfoOnTheBundledConfigs) {
   }
 }
 
+// configs/propeller.yaml's comment: cancelling the opposite pairs leaves
+// the file's mesh closed and manifold, and the crop then opens it at the
+// shaft cut only, so the warning every run prints is the 22-edge ring of
+// the cut (tests/core/mesh_loader_test.cc checks the uncropped mesh).
+TEST(CoverwalkCli, PropellerConfigIsOpenOnlyAtItsShaftCut) {
+  const RunResult run = Coverwalk("mesh-info " +
+                                  SourcePath("configs/propeller.yaml"));
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_EQ(Value(run.out, "edges"), "9767 (boundary 22, non-manifold 0)")
+      << run.out;
+  EXPECT_EQ(Count(run.out, "cropped"), 344) << run.out;
+  EXPECT_EQ(run.err, "warning: part 'propeller': open mesh: 22 boundary edges\n")
+      << run.err;
+}
+
 }  // namespace
