@@ -148,28 +148,98 @@ std::string FormatValue(double value, Unit unit) {
 }
 
 struct Group {
-  std::string name;
+  std::string name;   // the structure (the summaries' "name")
+  std::string label;  // name, plus the parameters that set it apart
   const PaperColumn* paper = nullptr;
   std::vector<const PlanSummary*> runs;
 };
 
-// Groups in the paper's order, then the others by name.
+// A run's --set overrides as key -> value (the last one of a key wins, as
+// in plan), the seed left out: seeds are the runs a median is taken over.
+std::map<std::string, std::string> Parameters(const PlanSummary& s) {
+  std::map<std::string, std::string> parameters;
+  for (const std::string& o : s.overrides) {
+    const size_t eq = o.find('=');
+    const std::string key = o.substr(0, eq);
+    if (key == "seed") continue;
+    parameters[key] = eq == std::string::npos ? "" : o.substr(eq + 1);
+  }
+  return parameters;
+}
+
+// Groups: one per structure name and values of the parameters that differ
+// between that name's runs (a key some runs do not set counts as
+// "(config)" for those), labelled "name [k=v, ...]" when there are such
+// parameters. The paper's structures first in its order, then the others
+// by name; a name's groups in the order of their first run.
 std::vector<Group> GroupRuns(const std::vector<PlanSummary>& runs) {
-  std::map<std::string, Group> by_name;
+  std::vector<std::string> names;  // in order of first appearance
+  std::map<std::string, std::vector<const PlanSummary*>> by_name;
   for (const PlanSummary& s : runs) {
-    Group& g = by_name[s.name];
-    g.name = s.name;
-    g.paper = FindPaperColumn(s.name);
-    g.runs.push_back(&s);
+    if (by_name.count(s.name) == 0) names.push_back(s.name);
+    by_name[s.name].push_back(&s);
   }
-  std::vector<Group> groups;
+  std::vector<std::string> ordered;
   for (const PaperColumn& c : kPaperTable) {
-    auto it = by_name.find(c.our_name);
-    if (it == by_name.end()) continue;
-    groups.push_back(std::move(it->second));
-    by_name.erase(it);
+    if (by_name.count(c.our_name) > 0) ordered.push_back(c.our_name);
   }
-  for (auto& [name, g] : by_name) groups.push_back(std::move(g));
+  std::vector<std::string> others;
+  for (const std::string& n : names) {
+    if (FindPaperColumn(n) == nullptr) others.push_back(n);
+  }
+  std::sort(others.begin(), others.end());
+  ordered.insert(ordered.end(), others.begin(), others.end());
+
+  std::vector<Group> groups;
+  for (const std::string& name : ordered) {
+    const std::vector<const PlanSummary*>& named = by_name[name];
+    std::vector<std::map<std::string, std::string>> parameters;
+    std::set<std::string> keys;
+    for (const PlanSummary* s : named) {
+      parameters.push_back(Parameters(*s));
+      for (const auto& [key, value] : parameters.back()) keys.insert(key);
+    }
+    auto value_of = [](const std::map<std::string, std::string>& p,
+                       const std::string& key) {
+      const auto it = p.find(key);
+      return it == p.end() ? std::string("(config)") : it->second;
+    };
+    std::vector<std::string> differing;
+    for (const std::string& key : keys) {
+      for (const auto& p : parameters) {
+        if (value_of(p, key) != value_of(parameters.front(), key)) {
+          differing.push_back(key);
+          break;
+        }
+      }
+    }
+    std::vector<std::string> labels;  // index = group within the name
+    const size_t first_group = groups.size();
+    for (size_t i = 0; i < named.size(); ++i) {
+      std::string label = name;
+      if (!differing.empty()) {
+        label += " [";
+        for (size_t k = 0; k < differing.size(); ++k) {
+          label += (k > 0 ? ", " : "") + differing[k] + "=" +
+                   value_of(parameters[i], differing[k]);
+        }
+        label += "]";
+      }
+      const auto it = std::find(labels.begin(), labels.end(), label);
+      if (it == labels.end()) {
+        labels.push_back(label);
+        Group g;
+        g.name = name;
+        g.label = label;
+        g.paper = FindPaperColumn(name);
+        groups.push_back(std::move(g));
+        groups.back().runs.push_back(named[i]);
+      } else {
+        groups[first_group + static_cast<size_t>(it - labels.begin())]
+            .runs.push_back(named[i]);
+      }
+    }
+  }
   return groups;
 }
 
@@ -209,7 +279,7 @@ std::string Markdown(const std::vector<Group>& groups) {
          "structure's runs, beside the paper's\n\n";
   out << "| |";
   for (const Group& g : groups) {
-    out << " " << g.name << " (ours, " << g.runs.size()
+    out << " " << g.label << " (ours, " << g.runs.size()
         << (g.runs.size() == 1 ? " run" : " runs") << ") |";
     if (g.paper != nullptr) {
       out << " " << g.paper->paper_name << " (paper) | ratio |";
@@ -260,7 +330,7 @@ std::string Csv(const std::vector<Group>& groups) {
       if (g.paper != nullptr && f.paper_row >= 0) {
         paper = g.paper->values[static_cast<size_t>(f.paper_row)];
       }
-      out << CsvField(g.name) << ","
+      out << CsvField(g.label) << ","
           << (g.paper != nullptr ? g.paper->paper_name : "") << ","
           << g.runs.size() << "," << f.key << "," << UnitName(f.unit) << ","
           << CsvNumber(c.median) << "," << c.known << "," << CsvNumber(paper)
@@ -284,7 +354,7 @@ std::string FormatPlanTable(const std::vector<PlanSummary>& runs,
   return format == TableFormat::kCsv ? Csv(groups) : Markdown(groups);
 }
 
-int RunTable(const TableArgs& args, std::ostream& out) {
+int RunTable(const TableArgs& args, std::ostream& out, std::ostream& err) {
   TableFormat format = TableFormat::kMarkdown;
   if (args.format == "csv") {
     format = TableFormat::kCsv;
@@ -300,15 +370,22 @@ int RunTable(const TableArgs& args, std::ostream& out) {
   std::vector<PlanSummary> runs;
   runs.reserve(args.runs.size());
   // A run named twice (as its folder and its summary.json, or by a glob
-  // that overlaps) counts once.
-  std::set<std::string> seen;
+  // that overlaps) counts once, and stderr says which was dropped.
+  std::map<std::string, std::string> seen;  // summary file -> as given
   for (const std::string& path : args.runs) {
     std::error_code ec;
     std::filesystem::path file(path);
     if (std::filesystem::is_directory(file, ec)) file /= "summary.json";
     const std::filesystem::path canonical =
         std::filesystem::weakly_canonical(file, ec);
-    if (!ec && !seen.insert(canonical.string()).second) continue;
+    if (!ec) {
+      const auto [it, inserted] = seen.emplace(canonical.string(), path);
+      if (!inserted) {
+        err << "table: dropped " << path << ": the same run as " << it->second
+            << " (" << canonical.string() << "), given twice\n";
+        continue;
+      }
+    }
     runs.push_back(ReadPlanSummary(path));
   }
   const std::string text = FormatPlanTable(runs, format);
@@ -334,7 +411,7 @@ void RegisterTableCommand(CLI::App& app, CommandAction* action) {
                   "Write the table to this file (atomically) instead of "
                   "stdout");
   sub->callback([args, action] {
-    *action = [args] { return RunTable(*args, std::cout); };
+    *action = [args] { return RunTable(*args, std::cout, std::cerr); };
   });
 }
 

@@ -2,8 +2,14 @@
 //  [--out FILE]`: Table I of Englot & Hover (IROS 2010) for a set of plan
 // runs, ours beside the paper's.
 //
-// Runs are grouped by their summary's "name" (the config stem: one group
-// per structure); each figure is the median over the group's runs (seeds).
+// Runs are grouped by their summary's "name" (the config stem) and the
+// values of the parameters (the summary's "overrides", --set key=value,
+// seed aside) that differ between the runs of that name: runs of one
+// structure with planner.k=5 and planner.k=10 are two groups, labelled
+// "sphere [planner.k=5]" and "sphere [planner.k=10]" (a key some runs do
+// not set is "(config)" for them); a structure whose runs differ in their
+// seeds only is one group labelled with its name. Each figure is the median
+// over the group's runs (seeds).
 // A figure that some runs lack (null: e.g. 100% coverage never reached, or
 // a mode with no walk) is the median of the runs that have it, marked
 // "(k/n)" in Markdown and counted in the CSV's `known` column; when no run
@@ -21,11 +27,17 @@
 // the steps and the path length are the approximate mode's (the paper's
 // method). The exact mode's cost, gap and time have no paper row.
 //
-// Markdown: one table, rows = figures, columns = per structure "ours" and
-// (when the paper has the structure) "paper". CSV (tidy, one row per
-// structure and figure):
-//   structure,paper_structure,runs,figure,unit,ours,known,paper
-// Structures in the paper's order first, then the others by name.
+// Markdown: one table, rows = figures, columns = per group "ours" and
+// (when the paper has the structure) "paper" and "ratio". CSV (tidy, one
+// row per group and figure; `structure` is the group's label):
+//   structure,paper_structure,runs,figure,unit,ours,known,paper,
+//   ratio_to_paper
+// Structures in the paper's order first, then the others by name; a
+// structure's groups in the order of their first run.
+//
+// A run given twice (its folder and its summary.json, or overlapping
+// globs) counts once; stderr says which path was dropped ("table: dropped
+// <path>: the same run as <path> ...").
 //
 // Exit codes: 0, or 2 naming the path that is missing or not a plan summary.
 #pragma once
@@ -54,7 +66,8 @@ struct TableArgs {
 
 void RegisterTableCommand(CLI::App& app, CommandAction* action);
 
-int RunTable(const TableArgs& args, std::ostream& out);
+// The table goes to `out` (or --out), notes on dropped runs to `err`.
+int RunTable(const TableArgs& args, std::ostream& out, std::ostream& err);
 
 // The table text for `runs` (at least one).
 std::string FormatPlanTable(const std::vector<PlanSummary>& runs,

@@ -69,13 +69,18 @@ struct FakeRun {
   int steps_sub = 20;
   int steps_path = 25;
   double total = 3;
+  std::vector<std::string> overrides;  // "key=value", as plan's --set
 };
 
 std::string SummaryJson(const FakeRun& r) {
   std::ostringstream j;
   j << "{\n  \"format\": \"coverwalk-plan-summary\", \"version\": 1,\n"
     << "  \"name\": \"" << r.name << "\", \"config\": \"configs/" << r.name
-    << ".yaml\", \"seed\": " << r.seed << ", \"overrides\": [],\n"
+    << ".yaml\", \"seed\": " << r.seed << ", \"overrides\": [";
+  for (size_t i = 0; i < r.overrides.size(); ++i) {
+    j << (i > 0 ? ", " : "") << "\"" << r.overrides[i] << "\"";
+  }
+  j << "],\n"
     << "  \"structure\": {\"nodes\": " << r.nodes
     << ", \"triangles\": " << r.triangles << ", \"parts\": 1},\n"
     << "  \"roadmap\": {\"status\": \"complete\", \"graph_nodes\": "
@@ -360,7 +365,7 @@ TEST(Table, MarkdownPutsThePaperBesideOurs) {
   EXPECT_TRUE(Contains(md, "| Exact gap | 0.00% | - | - | 0.00% |\n")) << md;
 }
 
-TEST(TableCli, ARunNamedTwiceCountsOnce) {
+TEST(TableCli, ARunNamedTwiceCountsOnceAndStderrSaysWhichWasDropped) {
   TempDir dir;
   FakeRun r;
   dir.Write("a/summary.json", SummaryJson(r));
@@ -369,6 +374,64 @@ TEST(TableCli, ARunNamedTwiceCountsOnce) {
                 ShellQuote(dir.File("a/summary.json")));
   ASSERT_EQ(md.exit_code, 0) << Describe(md);
   EXPECT_TRUE(Contains(md.out, "(ours, 1 run)")) << md.out;
+  EXPECT_TRUE(Contains(md.err, "table: dropped " + dir.File("a/summary.json") +
+                                   ": the same run as " + dir.File("a")))
+      << Describe(md);
+  // Two different runs: nothing dropped, nothing said.
+  r.seed = 2;
+  dir.Write("b/summary.json", SummaryJson(r));
+  const RunResult two = Coverwalk("table " + ShellQuote(dir.File("a")) + " " +
+                                  ShellQuote(dir.File("b")));
+  ASSERT_EQ(two.exit_code, 0) << Describe(two);
+  EXPECT_TRUE(Contains(two.out, "(ours, 2 runs)")) << two.out;
+  EXPECT_EQ(two.err, "");
+}
+
+TEST(Table, RunsOfOneStructureWithOtherParametersAreOtherGroups) {
+  std::vector<PlanSummary> runs;
+  auto add = [&](int seed, int graph_nodes,
+                 std::vector<std::string> overrides) {
+    FakeRun r;
+    r.seed = seed;
+    r.graph_nodes = graph_nodes;
+    r.overrides = std::move(overrides);
+    runs.push_back(ParsePlanSummary(SummaryJson(r),
+                                    "run" + std::to_string(runs.size())));
+  };
+  // solver.lp is the same everywhere and seed is the replicate: neither
+  // splits a group. planner.k does; a run that does not set it is
+  // "(config)".
+  add(1, 30, {"planner.k=5", "solver.lp=clp"});
+  add(2, 40, {"planner.k=5", "solver.lp=clp", "seed=2"});
+  add(1, 50, {"planner.k=10", "solver.lp=clp"});
+  add(3, 36, {"planner.k=5", "solver.lp=clp"});
+  add(1, 70, {"solver.lp=clp"});
+  const std::string csv = FormatPlanTable(runs, TableFormat::kCsv);
+  EXPECT_EQ(RowStartingWith(csv, "sphere [planner.k=5],Sphere,3,graph_nodes,"),
+            "sphere [planner.k=5],Sphere,3,graph_nodes,count,36,3,785,")
+      << csv;
+  EXPECT_EQ(RowStartingWith(csv, "sphere [planner.k=10],Sphere,1,graph_nodes,"),
+            "sphere [planner.k=10],Sphere,1,graph_nodes,count,50,1,785,")
+      << csv;
+  EXPECT_EQ(
+      RowStartingWith(csv, "sphere [planner.k=(config)],Sphere,1,graph_nodes,"),
+      "sphere [planner.k=(config)],Sphere,1,graph_nodes,count,70,1,785,")
+      << csv;
+  // A name's groups in the order of their first run.
+  EXPECT_LT(csv.find("sphere [planner.k=5]"), csv.find("sphere [planner.k=10]"));
+  const std::string md = FormatPlanTable(runs, TableFormat::kMarkdown);
+  EXPECT_TRUE(Contains(md,
+                       "| | sphere [planner.k=5] (ours, 3 runs) | Sphere "
+                       "(paper) | ratio | sphere [planner.k=10] (ours, 1 run) "
+                       "| Sphere (paper) | ratio |"))
+      << md;
+  // Runs that differ in their seeds only are one group, named plainly.
+  runs.pop_back();
+  runs.erase(runs.begin() + 2);
+  const std::string one = FormatPlanTable(runs, TableFormat::kCsv);
+  EXPECT_EQ(RowStartingWith(one, "sphere,Sphere,3,graph_nodes,"),
+            "sphere,Sphere,3,graph_nodes,count,36,3,785,")
+      << one;
 }
 
 TEST(TableCli, WritesCsvToAFileAndMarkdownToStdout) {
