@@ -1,6 +1,6 @@
 // `coverwalk plot DIR [--out FIGDIR]`: re-draws the figures of a result
-// folder (`plan`'s output or a sweep folder with results.csv) from its
-// CSV/JSON files only, by running experiments/scripts/plot_results.py
+// folder (`plan`'s output or a sweep folder with results.csv) from its CSV,
+// JSON and OBJ files only, by running experiments/scripts/plot_results.py
 // (matplotlib, Agg backend) with a Python 3 that has matplotlib. The figures
 // go to FIGDIR (default DIR/figures); the script's docstring lists them and
 // the files each one needs. A figure whose files are missing is skipped with
