@@ -37,7 +37,10 @@
 //         edge: 1                # cubes: m
 //         region: {min: [-5, -5, -5], max: [5, 5, 5]}  # cubes: m, centres
 //         min_gap: 1             # cubes: m between cube surfaces
-//         seed: 1                # cubes: placement seed
+//         seed: 1                # cubes: placement seed; default: the
+//                                # run's seed (top-level seed, --seed), so
+//                                # a seed sweep draws new cubes; give it
+//                                # to keep one placement for every run
 //         max_tries: 10000       # cubes: draws before giving up
 //         tubes: 4               # tubes: >= 2
 //         size: 10               # tubes: m, extent of the weave
@@ -68,10 +71,13 @@
 //     min_pitch_deg: -90         # -90 <= x <= 90
 //     max_pitch_deg: 90
 //   start:                       # optional start configuration q0
-//     position: [x, y, z]        # m, required in the section; inside cspace
-//     pitch_deg: 0               # sonar pitch, -90 <= x <= 90
-//                                # (absent: found automatically, see
+//                                # (section absent: found automatically, see
 //                                # InspectionProblem::DefaultStart)
+//     position: [x, y, z]        # m, required in the section; inside cspace
+//     pitch_deg: -90             # sonar pitch, -90 <= x <= 90; default
+//                                # straight down (-90) as the automatic
+//                                # start, clamped to cspace's pitch range
+//                                # (DefaultStartPitch)
 //   planner:                     # the roadmap (core/roadmap_builder.h)
 //     k: 10                      # nearest neighbours per sample
 //     missing_view_fraction: 0.05  # eps: below it, ADD_MISSING_VIEW
@@ -150,8 +156,11 @@ struct PartConfig {
   // used).
   std::optional<ProceduralKind> procedural;
   UvSphereOptions sphere;
-  RandomCubesOptions cubes;
+  RandomCubesOptions cubes;  // its `seed` is not used: see cubes_seed
   InterwovenTubesOptions tubes;
+  // cubes: the part's own placement seed; absent: the run's seed
+  // (CubesOptionsFor).
+  std::optional<uint64_t> cubes_seed;
 
   // scale, transform (from translate and rotate_deg), crop, sub-meshes and
   // cleaning. Procedural parts use scale and transform only.
@@ -193,6 +202,12 @@ PostmanSolverOptions SolverOptionsFromOverrides(
 // One inspected part loaded from `mesh_path` with every default (name = the
 // file stem). The file itself is read later, by BuildScene.
 ExperimentConfig MeshFileExperimentConfig(const std::string& mesh_path);
+
+// The options a cubes part is built with: `part.cubes` with the part's own
+// seed (cubes_seed) or, when it gives none, the run's (config.seed, which
+// --seed replaces).
+RandomCubesOptions CubesOptionsFor(const ExperimentConfig& config,
+                                   const PartConfig& part);
 
 // Rz(yaw) * Ry(pitch) * Rx(roll) from degrees, then the translation:
 // p -> translate + R p.
