@@ -112,8 +112,35 @@ void CglSeparator::DoSeparate(const SeparationContext& context,
     if (basis.empty() || basis.num_cols != n || basis.num_rows != lp.num_rows()) {
       return;  // no basis to start from: nothing sound to derive
     }
-    si.getModelPtr()->copyinStatus(basis.data.data());
+    // Clp's status bytes (low 3 bits: free, basic, at upper, at lower,
+    // superbasic, fixed) in Osi's codes (free, basic, at upper, at lower);
+    // Osi's row codes are Clp's with upper and lower swapped (Clp's row
+    // variables are the negated activities), which setBasisStatus undoes.
+    auto osi = [](uint8_t clp) {
+      switch (clp & 7) {
+        case 1: return 1;  // basic
+        case 2: return 2;  // at upper bound
+        case 3:            // at lower bound
+        case 5: return 3;  // fixed: at its (equal) lower bound
+        default: return 0;  // free, superbasic
+      }
+    };
+    std::vector<int> cstat(static_cast<size_t>(n));
+    std::vector<int> rstat(static_cast<size_t>(lp.num_rows()));
+    for (int32_t j = 0; j < n; ++j) {
+      cstat[static_cast<size_t>(j)] = osi(basis.data[static_cast<size_t>(j)]);
+    }
+    for (int32_t i = 0; i < lp.num_rows(); ++i) {
+      int code = osi(basis.data[static_cast<size_t>(n + i)]);
+      if (code == 2) {
+        code = 3;
+      } else if (code == 3) {
+        code = 2;
+      }
+      rstat[static_cast<size_t>(i)] = code;
+    }
     si.setHintParam(OsiDoPresolveInResolve, false, OsiHintDo);
+    si.setBasisStatus(cstat.data(), rstat.data());
     si.resolve();
     ++stats_.basis_resolves;
     stats_.resolve_pivots += si.getIterationCount();

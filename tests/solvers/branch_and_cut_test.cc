@@ -1133,3 +1133,72 @@ TEST(SafeLpDualBound, NeverExceedsTheObjective) {
 
 }  // namespace
 }  // namespace coverwalk
+
+namespace coverwalk {
+namespace {
+
+TEST(FormatGapPercent, ShowsThreeSignificantDigitsAndZeroBelowDisplayPrecision) {
+  EXPECT_EQ(FormatGapPercent(0.0958), "9.58%");
+  EXPECT_EQ(FormatGapPercent(0.167), "16.7%");
+  EXPECT_EQ(FormatGapPercent(0.000123), "0.0123%");
+  EXPECT_EQ(FormatGapPercent(2.1e-16), "0%");  // round-off, not "2.1e-14%"
+  EXPECT_EQ(FormatGapPercent(0.0), "0%");
+  EXPECT_EQ(FormatGapPercent(-1e-12), "0%");
+  EXPECT_EQ(FormatGapPercent(std::numeric_limits<double>::infinity()), "-");
+}
+
+// min x0 + x1, x0 + x1 >= 1.5, integers in [0, 10]: optimum 2, LP 1.5.
+MixedIntegerProblem HalfCover() {
+  LpModel m;
+  m.AddColumn(1, 0, 10);
+  m.AddColumn(1, 0, 10);
+  m.AddRow(1.5, kLpInfinity, {{0, 1.0}, {1, 1.0}});
+  MixedIntegerProblem p;
+  p.lp = std::move(m);
+  p.integer = {1, 1};
+  p.name = "half";
+  return p;
+}
+
+TEST(BranchAndCutLog, StartLineShowsNoBoundBeforeOneIsProvenAndDoneNoOpenNodes) {
+  auto backend = MakeLpBackend(LpBackendKind::kClp);
+  BranchAndCutOptions options;
+  options.verbosity = 1;
+  BranchAndCut bc(HalfCover(), backend.get(), nullptr, options);
+  const std::vector<double> start = {3.0, 0.0};  // incumbent 3
+  bc.SetIncumbent(start);
+  ::testing::internal::CaptureStderr();
+  const BranchAndCutResult r = bc.Solve();
+  const std::string log = ::testing::internal::GetCapturedStderr();
+  ASSERT_TRUE(r.optimal());
+  EXPECT_DOUBLE_EQ(r.objective, 2.0);
+  EXPECT_EQ(r.open_nodes, 0);
+  const std::string first = log.substr(0, log.find('\n'));
+  EXPECT_NE(first.find("[half] start"), std::string::npos) << log;
+  EXPECT_NE(first.find("incumbent 3 bound -"), std::string::npos) << first;
+  EXPECT_EQ(first.find("gap"), std::string::npos) << first;
+  const size_t done = log.find("[half] done");
+  ASSERT_NE(done, std::string::npos) << log;
+  const std::string last = log.substr(done, log.find('\n', done) - done);
+  EXPECT_NE(last.find(" open 0 "), std::string::npos) << last;
+  EXPECT_NE(last.find("gap 0%"), std::string::npos) << last;
+}
+
+TEST(BranchAndCutLog, KnownLowerBoundIsShownFromTheStart) {
+  auto backend = MakeLpBackend(LpBackendKind::kClp);
+  BranchAndCutOptions options;
+  options.verbosity = 1;
+  options.known_lower_bound = 1.0;
+  BranchAndCut bc(HalfCover(), backend.get(), nullptr, options);
+  const std::vector<double> start = {3.0, 0.0};
+  bc.SetIncumbent(start);
+  ::testing::internal::CaptureStderr();
+  bc.Solve();
+  const std::string log = ::testing::internal::GetCapturedStderr();
+  const std::string first = log.substr(0, log.find('\n'));
+  EXPECT_NE(first.find("incumbent 3 bound 1 gap 66.7%"), std::string::npos)
+      << first;
+}
+
+}  // namespace
+}  // namespace coverwalk

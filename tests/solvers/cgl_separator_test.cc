@@ -1,0 +1,155 @@
+// Cgl's general-purpose cuts as a separator (solvers/cgl_separator.h): the
+// basis copy re-solves without pivots, every returned cut is violated at the
+// LP point and satisfied by CBC's optimal solutions (IP (1) on random
+// instances), the Ipopt path returns only valid row-based cuts, and the
+// postman solvers give CBC's optima with Cgl on and off.
+#include "solvers/cgl_separator.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <vector>
+
+#include "core/errors.h"
+#include "solvers/cbc_reference.h"
+#include "solvers/lp_backend.h"
+#include "solvers/postman_model.h"
+#include "solvers/postman_solver.h"
+#include "tests/solvers/postman_catalogue.h"
+
+namespace coverwalk {
+namespace {
+
+double Activity(const LpRow& row, std::span<const double> x) {
+  double sum = 0.0;
+  for (const LpTerm& t : row.terms) sum += t.value * x[static_cast<size_t>(t.index)];
+  return sum;
+}
+
+bool Satisfied(const LpRow& row, std::span<const double> x, double tol) {
+  const double a = Activity(row, x);
+  return a >= row.lo - tol && a <= row.hi + tol;
+}
+
+struct Relaxation {
+  PostmanModel model;
+  std::unique_ptr<LpBackend> backend;
+  LpResult result;
+  SeparationContext Context() const {
+    SeparationContext c;
+    c.x = result.x;
+    c.lp = &backend->model();
+    c.lp_result = &result;
+    c.backend = backend.get();
+    c.integer = model.integer;
+    return c;
+  }
+};
+
+std::unique_ptr<Relaxation> Solve(const CoverageGraph& g, LpBackendKind kind) {
+  auto r = std::make_unique<Relaxation>();
+  r->model = BuildPostmanModel(g);
+  r->backend = MakeLpBackend(kind);
+  r->backend->Load(r->model.lp);
+  r->result = r->backend->Solve();
+  EXPECT_TRUE(r->result.optimal()) << r->result.BriefReport();
+  return r;
+}
+
+test::RandomInstanceOptions Bigger() {
+  test::RandomInstanceOptions o;
+  o.min_nodes = 12;
+  o.max_nodes = 25;
+  o.min_targets = 8;
+  o.max_targets = 16;
+  return o;
+}
+
+TEST(CglSeparator, CutsAreViolatedAtTheLpPointAndHoldAtCbcsOptimum) {
+  int64_t cuts = 0;
+  for (uint64_t seed = 1; seed <= 20; ++seed) {
+    const CoverageGraph g = test::RandomPostmanInstance(seed, Bigger());
+    const auto lp = Solve(g, LpBackendKind::kClp);
+    const CbcReferenceResult cbc = SolvePostmanIpWithCbc(g);
+    ASSERT_EQ(cbc.status, CbcReferenceStatus::kOptimal) << cbc.message;
+    CglSeparator separator;
+    std::vector<LpRow> found;
+    separator.Separate(lp->Context(), &found);
+    // The copied basis is Clp's optimal one: no pivots to re-solve.
+    EXPECT_EQ(separator.cgl_stats().basis_resolves, 1);
+    EXPECT_EQ(separator.cgl_stats().resolve_pivots, 0) << seed;
+    for (const LpRow& cut : found) {
+      EXPECT_FALSE(Satisfied(cut, lp->result.x, 1e-7)) << "seed " << seed;
+      EXPECT_TRUE(Satisfied(cut, cbc.solution, 1e-6)) << "seed " << seed;
+    }
+    cuts += static_cast<int64_t>(found.size());
+  }
+  EXPECT_GT(cuts, 0);  // the check is not vacuous
+}
+
+TEST(CglSeparator, IpoptPointGetsOnlyValidRowBasedCuts) {
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    const CoverageGraph g = test::RandomPostmanInstance(seed, Bigger());
+    const auto lp = Solve(g, LpBackendKind::kIpopt);
+    const CbcReferenceResult cbc = SolvePostmanIpWithCbc(g);
+    ASSERT_EQ(cbc.status, CbcReferenceStatus::kOptimal) << cbc.message;
+    CglSeparator separator;
+    std::vector<LpRow> found;
+    separator.Separate(lp->Context(), &found);
+    EXPECT_EQ(separator.cgl_stats().basis_resolves, 0);  // no basis
+    for (const LpRow& cut : found) {
+      EXPECT_TRUE(Satisfied(cut, cbc.solution, 1e-6)) << "seed " << seed;
+    }
+  }
+}
+
+TEST(CglSeparator, RunsAtTheRootOnlyAndStopsAfterItsRounds) {
+  const CoverageGraph g = test::RandomPostmanInstance(3, Bigger());
+  const auto lp = Solve(g, LpBackendKind::kClp);
+  CglSeparatorOptions options;
+  options.max_rounds = 1;
+  CglSeparator separator(options);
+  EXPECT_EQ(separator.scope(), CutScope::kRootOnly);
+  SeparationContext node = lp->Context();
+  node.depth = 2;
+  std::vector<LpRow> found;
+  separator.Separate(node, &found);
+  EXPECT_EQ(separator.cgl_stats().rounds, 0);
+  separator.Separate(lp->Context(), &found);
+  separator.Separate(lp->Context(), &found);
+  EXPECT_EQ(separator.cgl_stats().rounds, 1);
+}
+
+TEST(CglSeparator, InvalidOptionsNameTheField) {
+  CglSeparatorOptions options;
+  options.max_cuts_per_round = 0;
+  std::string error;
+  EXPECT_FALSE(options.IsValid(&error));
+  EXPECT_NE(error.find("max_cuts_per_round"), std::string::npos) << error;
+  EXPECT_THROW(CglSeparator{options}, InputError);
+}
+
+TEST(CglSeparator, PostmanOptimaWithAndWithoutCglEqualCbcs) {
+  for (uint64_t seed = 1; seed <= 8; ++seed) {
+    const CoverageGraph g = test::RandomPostmanInstance(100 + seed);
+    const CbcReferenceResult ip1 = SolvePostmanIpWithCbc(g);
+    const CbcReferenceResult exact = SolveConnectedPostmanWithCbc(g);
+    ASSERT_EQ(ip1.status, CbcReferenceStatus::kOptimal) << ip1.message;
+    ASSERT_EQ(exact.status, CbcReferenceStatus::kOptimal) << exact.message;
+    for (const bool cgl : {false, true}) {
+      PostmanSolverOptions options;
+      options.cgl_cuts = cgl;
+      const PostmanSolution a = SolveApproximatePostman(g, options);
+      ASSERT_EQ(a.status, PostmanStatus::kOptimal) << a.message;
+      EXPECT_NEAR(a.ip1_objective, ip1.objective, 1e-6) << seed;
+      EXPECT_LE(a.search.root_bound, ip1.objective + 1e-6) << seed;
+      const PostmanSolution e = SolveExactPostman(g, options, &a);
+      ASSERT_EQ(e.status, PostmanStatus::kOptimal) << e.message;
+      EXPECT_NEAR(e.cost, exact.objective, 1e-6) << seed;
+      EXPECT_LE(e.search.root_bound, exact.objective + 1e-6) << seed;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace coverwalk
