@@ -593,6 +593,7 @@ void CoverageGraph::Validate(const std::string& context) const {
     }
   }
   const int32_t n = num_nodes();
+  double total_cost = 0.0;  // of arcs 0..a, each checked <= kMaxArcCost
   for (std::size_t a = 0; a < arcs.size(); ++a) {
     const GraphArc& arc = arcs[a];
     if (arc.tail < 0 || arc.tail >= n) {
@@ -606,6 +607,21 @@ void CoverageGraph::Validate(const std::string& context) const {
     if (!(std::isfinite(arc.cost) && arc.cost >= 0.0)) {
       Invalid(context, "arc " + Num(a) + ": cost " + Num(arc.cost) +
                            " m; expected a finite cost >= 0");
+    }
+    if (arc.cost > kMaxArcCost) {
+      Invalid(context, "arc " + Num(a) + ": cost " + Num(arc.cost) +
+                           " m is above the maximum arc cost " +
+                           Num(kMaxArcCost) + " m; expected a cost in [0, " +
+                           Num(kMaxArcCost) + "]");
+    }
+    total_cost += arc.cost;
+    if (total_cost > kMaxTotalArcCost) {
+      Invalid(context, "arc " + Num(a) + ": cost " + Num(arc.cost) +
+                           " m brings the sum of arc costs to " +
+                           Num(total_cost) + " m, above the maximum " +
+                           Num(kMaxTotalArcCost) +
+                           " m; expected all arc costs to sum to at most " +
+                           Num(kMaxTotalArcCost));
     }
     if (!std::isfinite(arc.yaw)) {
       Invalid(context, "arc " + Num(a) + ": yaw " + Num(arc.yaw) +

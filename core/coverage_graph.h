@@ -10,10 +10,12 @@
 //
 // Invariants (checked by Validate, and by Load after reading a file):
 //   - nodes: finite positions and pitch; at most INT32_MAX nodes and arcs;
-//   - arcs: tail and head in [0, num_nodes); cost finite and >= 0; yaw
-//     finite. Validate does not require cost == |p_head - p_tail|, so graphs
-//     with given costs (e.g. rural postman benchmark instances) are valid;
-//     AddArc always computes the Euclidean length;
+//   - arcs: tail and head in [0, num_nodes); cost finite, >= 0 and at most
+//     kMaxArcCost, and the sum of all arc costs at most kMaxTotalArcCost
+//     (see there); yaw finite. Validate does not require
+//     cost == |p_head - p_tail|, so graphs with given costs (e.g. rural
+//     postman benchmark instances) are valid; AddArc always computes the
+//     Euclidean length;
 //   - observation_offsets: size num_arcs + 1, starts at 0, non-decreasing,
 //     ends at observation_ids.size();
 //   - each arc's set strictly ascending (no duplicates), ids in
@@ -31,6 +33,29 @@
 #include "core/vehicle_model.h"
 
 namespace coverwalk {
+
+// Largest accepted cost of one arc, and of all arcs together (m, or the
+// instance's own unit). Why these numbers:
+//   - kMaxTotalArcCost = 1e15 < 2^53 / 9 (2^53 ~ 9.007e15, the end of the
+//     doubles that hold every integer). A walk that travels each arc at most
+//     9 times costs at most 9e15: with integer costs (rural postman
+//     benchmarks) that cost and every partial sum are exact doubles, so walk
+//     costs come out the same in any summation order and compare exactly;
+//     with real costs a sum of n terms is within n * 2^-53 relative. Nothing
+//     overflows: even x_a = 1e9 on every arc keeps c^T x <= 1e24, below the
+//     1e30 that LP codes read as infinite and far below DBL_MAX (two arcs of
+//     1e308 used to overflow an LP objective to inf and turn a feasible
+//     instance "infeasible").
+//   - kMaxArcCost = 1e12 (a million km in metres): far above any roadmap
+//     edge or published benchmark cost, so no real instance is refused, but
+//     it stops the sentinels other formats use for "no arc" (1e20, 1e30,
+//     DBL_MAX) at the arc that carries them, and a double near 1e12 still
+//     resolves 1.2e-4, so a cost keeps its decimals. 1000 arcs at the
+//     maximum reach the total.
+// Readers check both (the instance reader naming the line, the cwg loader
+// and Validate naming the arc).
+inline constexpr double kMaxArcCost = 1e12;
+inline constexpr double kMaxTotalArcCost = 1e15;
 
 struct GraphArc {
   int32_t tail = -1;
@@ -81,8 +106,8 @@ class CoverageGraph {
   // Structure nodes observed by at least one arc.
   int32_t CountObservedTargets() const;
   // Throws InputError (prefixed by `context`) when any invariant above is
-  // broken: sizes, index ranges, sorted sets, finite non-negative costs, a
-  // valid depot. The message names the first broken invariant, the arc or
+  // broken: sizes, index ranges, sorted sets, costs in [0, kMaxArcCost]
+  // with a sum <= kMaxTotalArcCost, a valid depot. The message names the first broken invariant, the arc or
   // node index and the offending value.
   void Validate(const std::string& context) const;
 

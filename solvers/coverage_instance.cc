@@ -176,6 +176,13 @@ void AppendDouble(double value, std::string *out) {
   out->append(buffer, ec == std::errc() ? ptr : buffer);
 }
 
+// The shortest text that reads back to `value`, for messages.
+std::string Shortest(double value) {
+  char buffer[64];
+  const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof(buffer), value);
+  return std::string(buffer, ec == std::errc() ? ptr : buffer);
+}
+
 void AppendInt(int64_t value, std::string *out) {
   char buffer[24];
   const auto [ptr, ec] = std::to_chars(buffer, buffer + sizeof(buffer), value);
@@ -283,6 +290,7 @@ CoverageGraph ParseCoverageInstance(std::istream &in,
 
   // Arcs.
   std::vector<int32_t> ids;
+  double total_cost = 0.0;  // of the arcs so far, each <= kMaxArcCost
   for (int64_t a = 0; a < num_arcs; ++a) {
     const auto expected_arcs = [&] {
       return "expected " + std::to_string(num_arcs) + " arc lines, found " +
@@ -303,7 +311,22 @@ CoverageGraph ParseCoverageInstance(std::istream &in,
     arc.head = reader.Index(1, "head", *num_nodes);
     arc.cost = reader.Finite(2, "cost");
     if (arc.cost < 0.0) {
-      reader.Fail("cost " + t[2] + ": negative costs are not allowed");
+      reader.Fail("cost " + t[2] +
+                  ": negative costs are not allowed, expected a cost in [0, " +
+                  Shortest(kMaxArcCost) + "]");
+    }
+    if (arc.cost > kMaxArcCost) {
+      reader.Fail("cost " + t[2] + " is above the maximum arc cost " +
+                  Shortest(kMaxArcCost) + ", expected a cost in [0, " +
+                  Shortest(kMaxArcCost) + "]");
+    }
+    total_cost += arc.cost;
+    if (total_cost > kMaxTotalArcCost) {
+      reader.Fail("cost " + t[2] + " brings the sum of the arc costs to " +
+                  Shortest(total_cost) + ", above the maximum " +
+                  Shortest(kMaxTotalArcCost) +
+                  ", expected all arc costs to sum to at most " +
+                  Shortest(kMaxTotalArcCost));
     }
     arc.yaw = 0.0;
     const int64_t n = reader.Integer(3, "target id count n", 0, kMaxCount);

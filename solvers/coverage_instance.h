@@ -21,8 +21,12 @@
 // exactly N lines of three numbers, line i giving node i) may follow.
 //
 // Values: N in [1, INT32_MAX] (an empty graph is an error); d in [0, N); K and
-// M in [0, INT32_MAX]; tail and head in [0, N); cost a finite decimal number
-// >= 0 (zero costs are allowed); n >= 0 followed by exactly n target ids,
+// M in [0, INT32_MAX]; tail and head in [0, N); cost a decimal number in
+// [0, kMaxArcCost = 1e12] (zero costs are allowed; NaN, inf and negative
+// costs are not) with all arc costs summing to at most
+// kMaxTotalArcCost = 1e15 (core/coverage_graph.h says why: walk costs stay
+// finite and, for integer costs, exact; the error names the line where the
+// sum first exceeds it); n >= 0 followed by exactly n target ids,
 // each in [0, K); coordinates finite. Integers are plain decimal ("+5",
 // "3.0" and "1e3" are not integers). A depot without arcs is not a parse
 // error: the solver reports it.

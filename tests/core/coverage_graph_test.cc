@@ -13,6 +13,7 @@
 #include <limits>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/errors.h"
@@ -451,6 +452,39 @@ TEST(CoverageGraph, ValidateRejectsNegativeOrNonFiniteCost) {
   EXPECT_EQ(ValidateError(g), "");
 }
 
+TEST(CoverageGraph, ValidateRejectsAnArcCostAboveTheMaximum) {
+  CoverageGraph g = SmallGraph();
+  g.arcs[2].cost = kMaxArcCost;  // at the maximum: accepted
+  EXPECT_EQ(ValidateError(g), "");
+  g.arcs[2].cost = std::nextafter(kMaxArcCost, 2 * kMaxArcCost);
+  EXPECT_EQ(ValidateError(g),
+            "ctx: arc 2: cost 1000000000000.0001 m is above the maximum arc "
+            "cost 1e+12 m; expected a cost in [0, 1e+12]");
+  g.arcs[1].cost = 1e308;  // two arcs of 1e308: the first one is named
+  g.arcs[2].cost = 1e308;
+  EXPECT_EQ(ValidateError(g),
+            "ctx: arc 1: cost 1e+308 m is above the maximum arc cost 1e+12 "
+            "m; expected a cost in [0, 1e+12]");
+}
+
+TEST(CoverageGraph, ValidateRejectsArcCostsSummingAboveTheMaximum) {
+  // 1000 arcs at kMaxArcCost sum exactly to kMaxTotalArcCost; one more
+  // metre on top is refused at the arc that crosses the limit.
+  CoverageGraph g;
+  g.AddNode({Vec3(0, 0, 0), 0.0});
+  for (int a = 0; a < 1000; ++a) {
+    g.arcs.push_back(GraphArc{0, 0, kMaxArcCost, 0.0});
+    g.observation_offsets.push_back(0);
+  }
+  EXPECT_EQ(ValidateError(g), "");
+  g.arcs.push_back(GraphArc{0, 0, 1.0, 0.0});
+  g.observation_offsets.push_back(0);
+  EXPECT_EQ(ValidateError(g),
+            "ctx: arc 1000: cost 1 m brings the sum of arc costs to "
+            "1000000000000001 m, above the maximum 1e+15 m; expected all arc "
+            "costs to sum to at most 1e+15");
+}
+
 TEST(CoverageGraph, ValidateRejectsNonFiniteNodesAndYaw) {
   CoverageGraph g = SmallGraph();
   g.nodes[2].position.y() = std::numeric_limits<double>::infinity();
@@ -864,6 +898,43 @@ TEST_F(CoverageGraphFile, LoadValidatesTheGraphItReads) {
                                  "is out of range [0, num_targets = 5)"),
             std::string::npos)
       << LoadError(path);
+}
+
+TEST_F(CoverageGraphFile, LoadRejectsNonFiniteNegativeAndHugeCostsNamingTheArc) {
+  const CoverageGraph g = SmallGraph();
+  const std::string path = Path("costs.cwg");
+  SaveCoverageGraph(g, path);
+  const std::string saved = ReadBytes(path);
+  const std::size_t arcs = LayoutOf(g).arcs_count + 8;  // first arc record
+  const auto cost_at = [&](int arc) { return arcs + 24 * arc + 8; };
+  struct Case {
+    std::vector<std::pair<int, double>> costs;  // arc, patched cost
+    std::string expected;  // after "coverage graph file '<path>': "
+  };
+  const std::vector<Case> cases = {
+      {{{1, std::numeric_limits<double>::quiet_NaN()}},
+       "arc 1: cost nan m; expected a finite cost >= 0"},
+      {{{2, std::numeric_limits<double>::infinity()}},
+       "arc 2: cost inf m; expected a finite cost >= 0"},
+      {{{3, -1.0}}, "arc 3: cost -1 m; expected a finite cost >= 0"},
+      {{{0, 1e308}, {3, 1e308}},
+       "arc 0: cost 1e+308 m is above the maximum arc cost 1e+12 m; "
+       "expected a cost in [0, 1e+12]"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.expected);
+    std::string bytes = saved;
+    for (const auto& [arc, cost] : c.costs) PutLE<double>(&bytes, cost_at(arc), cost);
+    Reseal(&bytes);
+    WriteBytes(path, bytes);
+    EXPECT_EQ(LoadError(path),
+              "coverage graph file '" + path + "': " + c.expected);
+  }
+  std::string bytes = saved;
+  PutLE<double>(&bytes, cost_at(3), kMaxArcCost);  // at the maximum
+  Reseal(&bytes);
+  WriteBytes(path, bytes);
+  EXPECT_EQ(LoadCoverageGraph(path).arcs[3].cost, kMaxArcCost);
 }
 
 TEST_F(CoverageGraphFile, SaveIsAtomic) {

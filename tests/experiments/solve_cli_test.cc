@@ -433,4 +433,52 @@ TEST(SolveCli, BadInputExitsWith2NamesTheCulpritAndWritesNothing) {
   }
 }
 
+TEST(SolveCli, BadArcCostExitsWith2NamingTheLineAndTheValue) {
+  // kDecoyInstance with arcs 4 and 5 (lines 10 and 11) given bad costs.
+  std::string base = kDecoyInstance;
+  const std::string arc4 = "0 3 10 0\n";
+  const std::string arc5 = "3 0 10 0\n";
+  ASSERT_NE(base.find(arc4), std::string::npos);
+  struct Case {
+    std::string cost4, cost5;
+    std::string named;  // must appear in stderr after "line 10: "
+  };
+  const std::vector<Case> cases = {
+      {"nan", "10", "cost 'nan' is not finite"},
+      {"inf", "10", "cost 'inf' is not finite"},
+      {"-1", "10", "cost -1: negative costs are not allowed"},
+      {"1e308", "1e308", "cost 1e308 is above the maximum arc cost 1e+12"},
+  };
+  TempDir dir;
+  int k = 0;
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.named);
+    std::string text = base;
+    text.replace(text.find(arc4), arc4.size(), "0 3 " + c.cost4 + " 0\n");
+    text.replace(text.find(arc5), arc5.size(), "3 0 " + c.cost5 + " 0\n");
+    const std::string instance =
+        dir.Write("bad" + std::to_string(k) + ".txt", text);
+    const std::string out = dir.File("out" + std::to_string(k++));
+    const RunResult run = Coverwalk("solve " + ShellQuote(instance) +
+                                    " --out " + ShellQuote(out) + " --quiet");
+    EXPECT_EQ(run.exit_code, kExitBadInput) << Describe(run);
+    EXPECT_TRUE(run.err.starts_with("error: ")) << Describe(run);
+    EXPECT_TRUE(Contains(run.err, instance + ", line 10: " + c.named))
+        << Describe(run);
+    EXPECT_FALSE(fs::exists(out)) << "the output directory was created";
+  }
+  // At the maximum the instance solves (both arcs unused by the optimum).
+  std::string text = base;
+  text.replace(text.find(arc4), arc4.size(), "0 3 1e12 0\n");
+  text.replace(text.find(arc5), arc5.size(), "3 0 1e12 0\n");
+  const std::string instance = dir.Write("max.txt", text);
+  const RunResult run =
+      Coverwalk("solve " + ShellQuote(instance) + " --out " +
+                ShellQuote(dir.File("max_out")) + " --mode exact --quiet");
+  ASSERT_EQ(run.exit_code, kExitOk) << Describe(run);
+  const std::string json = ReadAll(dir.File("max_out") + "/summary.json");
+  EXPECT_EQ(JsonField(json, "exact", "status"), "optimal") << json;
+  EXPECT_EQ(JsonNumber(json, "exact", "cost"), 4.0) << json;
+}
+
 }  // namespace

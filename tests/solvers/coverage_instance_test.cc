@@ -45,12 +45,30 @@ std::string Write(const CoverageGraph &graph) {
 uint64_t Bits(double value) { return std::bit_cast<uint64_t>(value); }
 
 // A valid graph holding only what the format holds: positions (with -0,
-// subnormals and wide magnitudes), given costs (zero, -0, subnormal, huge),
+// subnormals and wide magnitudes), given costs (zero, -0, subnormal, up to
+// kMaxArcCost),
 // yaw and pitch 0, empty and non-empty sets, self-loops and parallel arcs.
 CoverageGraph RandomInstanceGraph(uint64_t seed) {
   std::mt19937_64 rng(seed);
   auto integer = [&](int lo, int hi) { // [lo, hi]
     return std::uniform_int_distribution<int>(lo, hi)(rng);
+  };
+  // An arc cost in [0, kMaxArcCost]: zero, -0, subnormal, the maximum and
+  // wide magnitudes below it.
+  auto cost = [&]() -> double {
+    switch (integer(0, 9)) {
+    case 0:
+      return 0.0;
+    case 1:
+      return -0.0;
+    case 2:
+      return std::numeric_limits<double>::denorm_min() * integer(1, 1000);
+    case 3:
+      return kMaxArcCost / integer(1, 1000);
+    default:
+      return std::ldexp(std::uniform_real_distribution<double>(0.0, 1.0)(rng),
+                        integer(-60, 39));
+    }
   };
   auto real = [&]() -> double {
     switch (integer(0, 9)) {
@@ -86,9 +104,7 @@ CoverageGraph RandomInstanceGraph(uint64_t seed) {
     GraphArc arc;
     arc.tail = integer(0, num_nodes - 1);
     arc.head = integer(0, num_nodes - 1);
-    arc.cost = std::abs(real());
-    if (integer(0, 9) == 0)
-      arc.cost = -0.0;
+    arc.cost = cost();
     graph.arcs.push_back(arc);
     for (int t = 0; t < graph.num_targets; ++t) {
       if (integer(0, 4) == 0)
@@ -325,6 +341,47 @@ arcs 3
     EXPECT_EQ(arc.cost, 0.0);
 }
 
+// Arc line i (0-based) of `costs.size()` arcs 0 -> 0 with the given cost
+// texts; the header takes lines 1-5, so arc i is on line 6 + i.
+std::string SelfLoops(const std::vector<std::string> &costs) {
+  std::string text = "coverwalk-instance 1\nnodes 1\ndepot 0\ntargets 0\narcs " +
+                     std::to_string(costs.size()) + "\n";
+  for (const std::string &c : costs)
+    text += "0 0 " + c + " 0\n";
+  return text;
+}
+
+TEST(CoverageInstance, CostAtTheMaximumIsAccepted) {
+  EXPECT_EQ(Parse(SelfLoops({"1e12"})).arcs[0].cost, kMaxArcCost);
+  EXPECT_EQ(Parse(SelfLoops({"1000000000000"})).arcs[0].cost, kMaxArcCost);
+}
+
+TEST(CoverageInstance, CostsSummingExactlyToTheMaximumAreAccepted) {
+  const CoverageGraph graph =
+      Parse(SelfLoops(std::vector<std::string>(1000, "1e12")));
+  double total = 0.0;
+  for (const GraphArc &arc : graph.arcs)
+    total += arc.cost;
+  EXPECT_EQ(total, kMaxTotalArcCost);
+}
+
+TEST(CoverageInstance, ACostJustAboveTheMaximumNamesItsLineAndValue) {
+  const std::string message = ParseError(SelfLoops({"1", "1000000000000.001"}));
+  EXPECT_EQ(message, "test.inst, line 7: cost 1000000000000.001 is above the "
+                     "maximum arc cost 1e+12, expected a cost in [0, 1e+12]");
+}
+
+TEST(CoverageInstance, SumAboveTheMaximumIsRefusedAtTheLineThatCrossesIt) {
+  std::vector<std::string> costs(1000, "1e12");
+  costs.push_back("0");
+  costs.push_back("0.5");  // line 6 + 1001
+  costs.push_back("1");
+  EXPECT_EQ(ParseError(SelfLoops(costs)),
+            "test.inst, line 1007: cost 0.5 brings the sum of the arc costs "
+            "to 1000000000000000.5, above the maximum 1e+15, expected all arc "
+            "costs to sum to at most 1e+15");
+}
+
 TEST(CoverageInstance, DepotWithoutArcsIsNotAParseError) {
   const CoverageGraph graph = Parse(R"(coverwalk-instance 1
 nodes 3
@@ -465,6 +522,15 @@ INSTANTIATE_TEST_SUITE_P(
                       "depot -1 out of range [0, 3)"},
         MalformedCase{"NonIntegerDepot", Header("nodes 3", "depot one") + kArcs,
                       3, "expected an integer depot, found 'one'"},
+        MalformedCase{"MinusOneCost",
+                      Header() + "0 1 2.5 2 0 3\n1 2 -1 0\n2 0 0.125 1 2\n", 7,
+                      "cost -1: negative costs are not allowed"},
+        MalformedCase{"TwoCostsOf1e308",
+                      Header() + "0 1 2.5 2 0 3\n1 2 1e308 0\n2 0 1e308 1 2\n",
+                      7, "cost 1e308 is above the maximum arc cost 1e+12"},
+        MalformedCase{"NegativeInfiniteCost",
+                      Header() + "0 1 2.5 2 0 3\n1 2 1 0\n2 0 -inf 1 2\n", 8,
+                      "cost '-inf' is not finite"},
         MalformedCase{"CostNotANumber",
                       Header() + "0 1 2.5m 2 0 3\n1 2 1 0\n2 0 0.125 1 2\n", 6,
                       "expected a number for cost, found '2.5m'"},
