@@ -314,7 +314,21 @@ void RayCaster::OccludedBatch(std::span<const Vec3> from,
       packet.flags[k] = ray.flags;
     }
     if (lanes == 0) continue;
-    for (int k = lanes; k < kPacket; ++k) valid[k] = 0;
+    // Unused lanes get a finite, empty ray as well as a zero mask: Embree's
+    // 8-wide kernels (AVX2 machines split the 16-packet) assert that every
+    // lane they trace holds a valid ray, and stack garbage may be NaN.
+    for (int k = lanes; k < kPacket; ++k) {
+      valid[k] = 0;
+      packet.org_x[k] = packet.org_y[k] = packet.org_z[k] = 0.0f;
+      packet.dir_x[k] = packet.dir_y[k] = 0.0f;
+      packet.dir_z[k] = 1.0f;
+      packet.tnear[k] = 0.0f;
+      packet.tfar[k] = 0.0f;
+      packet.time[k] = 0.0f;
+      packet.mask[k] = 0;
+      packet.id[k] = 0;
+      packet.flags[k] = 0;
+    }
     rtcOccluded16(valid, im.scene, &context, &packet);
     im.CheckQuery("rtcOccluded16");
     for (int k = 0; k < lanes; ++k) {
