@@ -7,6 +7,7 @@ pkg_check_modules(CBC REQUIRED IMPORTED_TARGET cbc)
 add_library(coverwalk_solvers
   clp_lp_backend.cc
   coverage_instance.cc
+  instance_generators.cc
   ipopt_lp_backend.cc
   lp_backend.cc
   lp_model.cc
@@ -23,6 +24,11 @@ add_library(coverwalk_solvers
   restricted_search.cc
 )
 add_library(coverwalk::solvers ALIAS coverwalk_solvers)
+# The generators promise the same instance from a seed on every platform: no
+# fused multiply-adds (clang contracts by default, and so does GCC with
+# -std=gnu++).
+set_source_files_properties(instance_generators.cc PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=off")
 target_include_directories(coverwalk_solvers PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coverwalk_solvers
   PUBLIC coverwalk::core

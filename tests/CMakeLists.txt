@@ -31,6 +31,7 @@ coverwalk_add_test(roadmap_builder_test core/roadmap_builder_test.cc)
 # solvers
 coverwalk_add_test(lp_backend_test solvers/lp_backend_test.cc)
 coverwalk_add_test(coverage_instance_test solvers/coverage_instance_test.cc)
+coverwalk_add_test(instance_generators_test solvers/instance_generators_test.cc)
 coverwalk_add_test(walk_test solvers/walk_test.cc)
 coverwalk_add_test(postman_model_test solvers/postman_model_test.cc)
 coverwalk_add_test(postman_heuristics_test solvers/postman_heuristics_test.cc)

@@ -25,12 +25,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <random>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "core/coverage_graph.h"
+#include "solvers/instance_generators.h"
 #include "tests/test_support.h"
 
 namespace coverwalk::test {
@@ -350,28 +350,9 @@ struct RandomInstanceOptions {
   double observe_probability = 0.06;
 };
 
-// Deterministic random draws from mt19937_64 (whose output sequence the
-// standard fixes), mapped by hand: the standard distributions differ
-// between libraries.
-class PortableRandom {
- public:
-  explicit PortableRandom(uint64_t seed) : engine_(seed) {}
-  // Uniform in [0, 1) with 53 random bits.
-  double Uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
-  // Uniform integer in [lo, hi] (lo <= hi), by rejection (no modulo bias).
-  int64_t Int(int64_t lo, int64_t hi) {
-    const uint64_t range = static_cast<uint64_t>(hi - lo) + 1;
-    if (range == 0) return static_cast<int64_t>(engine_());
-    const uint64_t limit = UINT64_MAX - UINT64_MAX % range;
-    uint64_t v = engine_();
-    while (v >= limit) v = engine_();
-    return lo + static_cast<int64_t>(v % range);
-  }
-  bool Bernoulli(double p) { return Uniform() < p; }
-
- private:
-  std::mt19937_64 engine_;
-};
+// Deterministic draws: solvers/instance_generators.h's, also spelt
+// test::PortableRandom for the suites that use it so.
+using coverwalk::PortableRandom;
 
 // A strongly connected instance: nodes uniform in the box (pitch 0), a
 // spanning tree joining node i >= 1 to its nearest node among 0 .. i-1,
