@@ -10,3 +10,8 @@ target_compile_definitions(bench_observe_arc PRIVATE
 # Benchmark: one run per graph is seconds to minutes).
 add_executable(bench_postman bench_postman.cc)
 target_link_libraries(bench_postman PRIVATE coverwalk::experiments coverwalk_warnings)
+
+# Random coverage instances (solvers/instance_generators.h) written as
+# coverwalk-instance files, for bench_cuts.sh.
+add_executable(generate_instance generate_instance.cc)
+target_link_libraries(generate_instance PRIVATE coverwalk::solvers CLI11::CLI11 coverwalk_warnings)
