@@ -4,8 +4,10 @@
 #include <CbcSolver.hpp>
 #include <CoinTypes.hpp>
 #include <OsiClpSolverInterface.hpp>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <span>
 #include <sstream>
 #include <stdexcept>
@@ -63,14 +65,32 @@ const char* CbcReferenceStatusName(CbcReferenceStatus status) {
       return "optimal";
     case CbcReferenceStatus::kInfeasible:
       return "infeasible";
+    case CbcReferenceStatus::kTimeLimit:
+      return "time_limit";
     case CbcReferenceStatus::kOther:
       return "other";
   }
   return "unknown";
 }
 
+bool CbcReferenceOptions::IsValid(std::string* error) const {
+  if (!(time_limit_seconds > 0.0)) {
+    if (error != nullptr) {
+      std::ostringstream out;
+      out << "CbcReferenceOptions: time_limit_seconds = " << time_limit_seconds
+          << " must be > 0 (infinity = no limit)";
+      *error = out.str();
+    }
+    return false;
+  }
+  return true;
+}
+
 CbcReferenceResult SolveMilpWithCbc(const LpModel& lp,
-                                    const std::vector<uint8_t>& integer) {
+                                    const std::vector<uint8_t>& integer,
+                                    const CbcReferenceOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw InputError(error);
   if (integer.size() != static_cast<size_t>(lp.num_cols())) {
     std::ostringstream out;
     out << "SolveMilpWithCbc: " << integer.size() << " integrality flags for "
@@ -110,19 +130,56 @@ CbcReferenceResult SolveMilpWithCbc(const LpModel& lp,
   CbcSolverUsefulData data;
   CbcMain0(model, data);
   data.noPrinting_ = true;
-  const char* argv[] = {"coverwalk_cbc_reference", "-log", "0", "-solve",
-                        "-quit"};
-  const int rc = CbcMain1(static_cast<int>(sizeof(argv) / sizeof(argv[0])),
-                          argv, model, NoCallback, data);
+  std::vector<std::string> args = {"coverwalk_cbc_reference", "-log", "0"};
+  if (std::isfinite(options.time_limit_seconds)) {
+    std::ostringstream seconds;
+    seconds.precision(17);
+    seconds << options.time_limit_seconds;
+    args.insert(args.end(), {"-timeMode", "elapsed", "-sec", seconds.str()});
+  }
+  args.insert(args.end(), {"-solve", "-quit"});
+  std::vector<const char*> argv;
+  for (const std::string& arg : args) argv.push_back(arg.c_str());
+  const auto started = std::chrono::steady_clock::now();
+  const int rc = CbcMain1(static_cast<int>(argv.size()), argv.data(), model,
+                          NoCallback, data);
+  CbcReferenceResult result;
+  result.seconds = std::chrono::duration<double>(
+                       std::chrono::steady_clock::now() - started)
+                       .count();
   if (rc != 0) {
     throw std::runtime_error("CBC reference: CbcMain1 returned " +
                              std::to_string(rc));
   }
 
-  CbcReferenceResult result;
+  result.nodes = model.getNodeCount();
+  // Values of 1e50 and more are CBC's "not set".
+  const auto reported = [](double v) {
+    return std::isfinite(v) && std::fabs(v) < 1e50
+               ? v
+               : std::numeric_limits<double>::quiet_NaN();
+  };
+  result.root_lp_bound = reported(model.getContinuousObjective());
+  result.root_bound = reported(model.rootObjectiveAfterCuts());
+  if (model.bestSolution() != nullptr) {
+    result.best_objective = model.getObjValue();
+  }
+  const double bound = model.getBestPossibleObjValue();
+  if (std::isfinite(bound) && std::fabs(bound) < 1e50) {
+    result.best_bound = bound;
+  }
   if (model.isProvenInfeasible()) {
     result.status = CbcReferenceStatus::kInfeasible;
     result.message = "CBC proved the model infeasible";
+    return result;
+  }
+  if (!model.isProvenOptimal() && model.isSecondsLimitReached()) {
+    std::ostringstream out;
+    out << "CBC stopped at the time limit of " << options.time_limit_seconds
+        << " s (best objective " << result.best_objective << ", bound "
+        << result.best_bound << ")";
+    result.status = CbcReferenceStatus::kTimeLimit;
+    result.message = out.str();
     return result;
   }
   if (!model.isProvenOptimal()) {
@@ -258,14 +315,16 @@ std::vector<int32_t> ArcUse(const CoverageGraph& graph,
   return use;
 }
 
-CbcReferenceResult SolvePostmanIpWithCbc(const CoverageGraph& graph) {
+CbcReferenceResult SolvePostmanIpWithCbc(const CoverageGraph& graph,
+                                         const CbcReferenceOptions& options) {
   const PostmanModel model = BuildPostmanModel(graph);
-  return SolveMilpWithCbc(model.lp, model.integer);
+  return SolveMilpWithCbc(model.lp, model.integer, options);
 }
 
-CbcReferenceResult SolveConnectedPostmanWithCbc(const CoverageGraph& graph) {
+CbcReferenceResult SolveConnectedPostmanWithCbc(
+    const CoverageGraph& graph, const CbcReferenceOptions& options) {
   const ConnectedPostmanModel model = BuildConnectedPostmanModel(graph);
-  return SolveMilpWithCbc(model.ip.lp, model.ip.integer);
+  return SolveMilpWithCbc(model.ip.lp, model.ip.integer, options);
 }
 
 }  // namespace coverwalk

@@ -25,6 +25,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -37,26 +38,49 @@ namespace coverwalk {
 enum class CbcReferenceStatus {
   kOptimal,     // proven optimal; solution integral and feasible (1e-6)
   kInfeasible,  // proven infeasible
-  kOther,       // anything else (stopped, unbounded, ...): see message
+  kTimeLimit,   // stopped by CbcReferenceOptions::time_limit_seconds
+  kOther,       // anything else (unbounded, ...): see message
 };
 const char* CbcReferenceStatusName(CbcReferenceStatus status);
+
+struct CbcReferenceOptions {
+  // Wall-clock limit in seconds for CBC's search (the driver's "-timeMode
+  // elapsed -sec <s>"; CBC checks it between nodes and cut passes, so it can
+  // overrun by a little). > 0; infinity (the default) = no limit.
+  double time_limit_seconds = std::numeric_limits<double>::infinity();
+
+  bool IsValid(std::string* error) const;
+};
 
 struct CbcReferenceResult {
   CbcReferenceStatus status = CbcReferenceStatus::kOther;
   std::string message;
   // c^T x of `solution` (integer columns rounded); 0 unless kOptimal.
   double objective = 0.0;
-  double cbc_objective = 0.0;  // CBC's own objective value
+  double cbc_objective = 0.0;  // CBC's own objective value (kOptimal)
   // All columns, integer columns rounded; empty unless kOptimal.
   std::vector<double> solution;
+  // CBC's best objective found and best possible (lower) bound, whatever
+  // the status: +infinity without a solution, the bound -infinity when CBC
+  // reports none. For kOptimal both equal the optimum up to CBC's gap.
+  double best_objective = std::numeric_limits<double>::infinity();
+  double best_bound = -std::numeric_limits<double>::infinity();
+  // CBC's root LP objective before and after its cuts (of the model it
+  // searched, after its preprocessing; NaN when it reports none), and the
+  // branch-and-bound nodes it processed.
+  double root_lp_bound = std::numeric_limits<double>::quiet_NaN();
+  double root_bound = std::numeric_limits<double>::quiet_NaN();
+  int64_t nodes = 0;
+  double seconds = 0.0;  // wall clock of the CBC driver call
 };
 
 // Solves min c^T x over lp with columns j where integer[j] != 0 integer.
-// Throws InputError when integer.size() != lp.num_cols(), and
-// std::runtime_error when CBC fails (a non-zero driver return, a model of the
-// wrong size after loading, a missing solution).
+// Throws InputError when integer.size() != lp.num_cols() or the options are
+// invalid, and std::runtime_error when CBC fails (a non-zero driver return,
+// a model of the wrong size after loading, a missing solution).
 CbcReferenceResult SolveMilpWithCbc(const LpModel& lp,
-                                    const std::vector<uint8_t>& integer);
+                                    const std::vector<uint8_t>& integer,
+                                    const CbcReferenceOptions& options = {});
 
 // The exact model above. Columns: x_a = a, f_a = flow_columns[a],
 // u_i = usage_columns[i] (-1 for the depot), y_a = cover_columns[a] (-1 for
@@ -75,9 +99,11 @@ std::vector<int32_t> ArcUse(const CoverageGraph& graph,
                             const CbcReferenceResult& result);
 
 // IP (1) of `graph` solved by CBC.
-CbcReferenceResult SolvePostmanIpWithCbc(const CoverageGraph& graph);
+CbcReferenceResult SolvePostmanIpWithCbc(
+    const CoverageGraph& graph, const CbcReferenceOptions& options = {});
 // The exact connected model solved by CBC; objective = optimal connected
 // walk cost.
-CbcReferenceResult SolveConnectedPostmanWithCbc(const CoverageGraph& graph);
+CbcReferenceResult SolveConnectedPostmanWithCbc(
+    const CoverageGraph& graph, const CbcReferenceOptions& options = {});
 
 }  // namespace coverwalk
