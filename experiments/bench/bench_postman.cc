@@ -4,10 +4,26 @@
 //   - IP (1) by CBC's standard driver on the same IP (1) model (the
 //     reference; it presolves on its own),
 //   - the exact model by our branch-and-cut (Clp and Ipopt),
-// and prints times, objectives and the ratio of our IP (1) time to CBC's.
+//   - with --cbc-exact, CBC on the compact single-commodity-flow exact model
+//     (solvers/cbc_reference.h), a reference optimum when it finishes,
+// every solve limited to --time-limit seconds (CBC's too, so that a run
+// never hangs). One row per solve:
+//   status      the search's status (ours: branch_and_cut.h; CBC:
+//               optimal | infeasible | time_limit | other)
+//   cost        IP (1): the best objective found; exact: the walk's cost
+//   root_lp     the root LP bound before any cut
+//   root_cuts   the root bound after the root cut loop (ours; CBC: after
+//               its cut generators, on its preprocessed model)
+//   bound       the final proven lower bound
+//   seconds     wall clock of the search (ours: branch-and-cut only; CBC:
+//               the driver call)
+//   nodes       branch-and-bound nodes processed
+// and per graph the ratio of our IP (1) time (Clp, with presolve) to CBC's.
+// A value that does not exist prints as "-".
 //
-//   bench_postman [--time-limit S] [--skip-ipopt] graph.cwg ...
-#include <chrono>
+//   bench_postman [--time-limit S] [--skip-ipopt] [--cbc-exact]
+//                 graph.cwg|instance.txt ...
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -19,20 +35,49 @@
 
 namespace {
 
+using coverwalk::CbcReferenceResult;
+using coverwalk::CbcReferenceStatus;
 using coverwalk::LpBackendKind;
 using coverwalk::PostmanSolution;
 using coverwalk::PostmanSolverOptions;
 
-double Now() {
-  return std::chrono::duration<double>(
-             std::chrono::steady_clock::now().time_since_epoch())
-      .count();
+// A number in a 12-wide column, or "-" for NaN and infinities.
+std::string Cell(double v) {
+  if (!std::isfinite(v)) return "-";
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.4f", v);
+  return buffer;
 }
 
-void Row(const char* graph, const char* what, const char* status, double cost,
-         double bound, double seconds, long long nodes) {
-  std::printf("%-16s %-22s %-11s %12.4f %12.4f %9.3f %8lld\n", graph, what,
-              status, cost, bound, seconds, nodes);
+void Header() {
+  std::printf("%-16s %-22s %-11s %12s %12s %12s %12s %9s %8s\n", "graph",
+              "solve", "status", "cost", "root_lp", "root_cuts", "bound",
+              "seconds", "nodes");
+}
+
+void Row(const std::string& graph, const std::string& what, std::string status,
+         double cost, double root_lp, double root_cuts, double bound,
+         double seconds, long long nodes) {
+  // One token per column ("time limit" -> "time_limit").
+  for (char& c : status) {
+    if (c == ' ') c = '_';
+  }
+  std::printf("%-16s %-22s %-11s %12s %12s %12s %12s %9.3f %8lld\n",
+              graph.c_str(), what.c_str(), status.c_str(), Cell(cost).c_str(),
+              Cell(root_lp).c_str(), Cell(root_cuts).c_str(),
+              Cell(bound).c_str(), seconds, nodes);
+}
+
+void CbcRow(const std::string& graph, const std::string& what,
+            const CbcReferenceResult& cbc) {
+  const double cost = cbc.status == CbcReferenceStatus::kOptimal
+                          ? cbc.objective
+                          : cbc.best_objective;
+  const double bound = cbc.status == CbcReferenceStatus::kOptimal
+                           ? cbc.objective
+                           : cbc.best_bound;
+  Row(graph, what, coverwalk::CbcReferenceStatusName(cbc.status), cost,
+      cbc.root_lp_bound, cbc.root_bound, bound, cbc.seconds, cbc.nodes);
 }
 
 }  // namespace
@@ -40,6 +85,7 @@ void Row(const char* graph, const char* what, const char* status, double cost,
 int main(int argc, char** argv) {
   double time_limit = 60.0;
   bool ipopt = true;
+  bool cbc_exact = false;
   std::vector<std::string> inputs;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -47,18 +93,21 @@ int main(int argc, char** argv) {
       time_limit = std::atof(argv[++i]);
     } else if (arg == "--skip-ipopt") {
       ipopt = false;
+    } else if (arg == "--cbc-exact") {
+      cbc_exact = true;
     } else {
       inputs.push_back(arg);
     }
   }
-  if (inputs.empty()) {
+  if (inputs.empty() || !(time_limit > 0.0)) {
     std::fprintf(stderr,
-                 "usage: bench_postman [--time-limit S] [--skip-ipopt] "
-                 "graph.cwg|instance.txt ...\n");
+                 "usage: bench_postman [--time-limit S > 0] [--skip-ipopt] "
+                 "[--cbc-exact] graph.cwg|instance.txt ...\n");
     return 2;
   }
-  std::printf("%-16s %-22s %-11s %12s %12s %9s %8s\n", "graph", "solve",
-              "status", "cost", "bound", "seconds", "nodes");
+  coverwalk::CbcReferenceOptions cbc_options;
+  cbc_options.time_limit_seconds = time_limit;
+  Header();
   for (const std::string& input : inputs) {
     const coverwalk::CoverageGraph graph =
         coverwalk::LoadGraphOrInstance(input);
@@ -67,6 +116,7 @@ int main(int argc, char** argv) {
     std::vector<LpBackendKind> backends = {LpBackendKind::kClp};
     if (ipopt) backends.push_back(LpBackendKind::kIpopt);
     double ours_clp_ip1 = 0.0;
+    double ours_clp_ip1_objective = 0.0;
     for (const LpBackendKind kind : backends) {
       PostmanSolverOptions options;
       options.lp = kind;
@@ -74,26 +124,36 @@ int main(int argc, char** argv) {
       const std::string tag = coverwalk::LpBackendKindName(kind);
       const PostmanSolution approx =
           coverwalk::SolveApproximatePostman(graph, options);
-      Row(name.c_str(), ("IP(1) ours " + tag).c_str(),
-          coverwalk::BranchAndCutStatusName(approx.search.status),
-          approx.ip1_objective, approx.search.bound, approx.search.seconds,
-          approx.search.nodes);
-      if (kind == LpBackendKind::kClp) ours_clp_ip1 = approx.seconds;
+      const coverwalk::BranchAndCutResult& a = approx.search;
+      Row(name, "IP(1) ours " + tag,
+          coverwalk::BranchAndCutStatusName(a.status), approx.ip1_objective,
+          a.root_lp_bound, a.root_bound, a.bound, a.seconds, a.nodes);
+      if (kind == LpBackendKind::kClp) {
+        ours_clp_ip1 = approx.seconds;
+        ours_clp_ip1_objective = approx.ip1_objective;
+      }
       const PostmanSolution exact =
           coverwalk::SolveExactPostman(graph, options, &approx);
-      Row(name.c_str(), ("exact ours " + tag).c_str(),
-          coverwalk::BranchAndCutStatusName(exact.search.status), exact.cost,
-          exact.bound, exact.search.seconds, exact.search.nodes);
+      const coverwalk::BranchAndCutResult& e = exact.search;
+      Row(name, "exact ours " + tag,
+          coverwalk::BranchAndCutStatusName(e.status), exact.cost,
+          e.root_lp_bound, e.root_bound, exact.bound, e.seconds, e.nodes);
     }
-    const double start = Now();
-    const coverwalk::CbcReferenceResult cbc =
-        coverwalk::SolvePostmanIpWithCbc(graph);
-    const double cbc_seconds = Now() - start;
-    Row(name.c_str(), "IP(1) CBC",
-        coverwalk::CbcReferenceStatusName(cbc.status), cbc.objective,
-        cbc.objective, cbc_seconds, -1);
-    std::printf("%-16s IP(1) time ours (clp, with presolve) / CBC = %.3f\n",
-                name.c_str(), ours_clp_ip1 / cbc_seconds);
+    const CbcReferenceResult cbc =
+        coverwalk::SolvePostmanIpWithCbc(graph, cbc_options);
+    CbcRow(name, "IP(1) CBC", cbc);
+    if (cbc_exact) {
+      CbcRow(name, "exact CBC compact",
+             coverwalk::SolveConnectedPostmanWithCbc(graph, cbc_options));
+    }
+    const double cbc_cost = cbc.status == CbcReferenceStatus::kOptimal
+                                ? cbc.objective
+                                : cbc.best_objective;
+    std::printf(
+        "%-16s IP(1) ours (clp, with presolve) / CBC: time %.3f, objective "
+        "%s\n",
+        name.c_str(), ours_clp_ip1 / cbc.seconds,
+        Cell(ours_clp_ip1_objective / cbc_cost).c_str());
     std::fflush(stdout);
   }
   return 0;
