@@ -168,12 +168,19 @@ CbcReferenceResult SolveMilpWithCbc(const LpModel& lp,
   if (std::isfinite(bound) && std::fabs(bound) < 1e50) {
     result.best_bound = bound;
   }
-  if (model.isProvenInfeasible()) {
+  // CBC 2.10's preprocessing, when the time limit strikes inside it, gives
+  // up and the driver reports "pre-processing says infeasible" (status 0,
+  // secondary 1: the same as a proof). An infeasibility reported after the
+  // limit has passed is therefore no proof.
+  const bool out_of_time = std::isfinite(options.time_limit_seconds) &&
+                           result.seconds >= options.time_limit_seconds;
+  if (model.isProvenInfeasible() && !out_of_time) {
     result.status = CbcReferenceStatus::kInfeasible;
     result.message = "CBC proved the model infeasible";
     return result;
   }
-  if (!model.isProvenOptimal() && model.isSecondsLimitReached()) {
+  if (!model.isProvenOptimal() &&
+      (model.isSecondsLimitReached() || out_of_time)) {
     std::ostringstream out;
     out << "CBC stopped at the time limit of " << options.time_limit_seconds
         << " s (best objective " << result.best_objective << ", bound "

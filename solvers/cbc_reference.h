@@ -46,7 +46,10 @@ const char* CbcReferenceStatusName(CbcReferenceStatus status);
 struct CbcReferenceOptions {
   // Wall-clock limit in seconds for CBC's search (the driver's "-timeMode
   // elapsed -sec <s>"; CBC checks it between nodes and cut passes, so it can
-  // overrun by a little). > 0; infinity (the default) = no limit.
+  // overrun by a little). > 0; infinity (the default) = no limit. A solve
+  // that CBC ends as infeasible after the limit has passed is reported as
+  // kTimeLimit: CBC 2.10 reports preprocessing cut short by the limit as
+  // infeasibility.
   double time_limit_seconds = std::numeric_limits<double>::infinity();
 
   bool IsValid(std::string* error) const;

@@ -36,6 +36,25 @@ TEST(CbcReference, TimeLimitStopsTheSearchWithTheTimeLimitStatus) {
   }
 }
 
+// CBC 2.10 reports its preprocessing cut short by the time limit as
+// "infeasible" (on this machine: this instance at 0.3 s). Whatever the
+// limit, a feasible IP (1) must never come back infeasible.
+TEST(CbcReference, ShortTimeLimitsNeverReportAFeasibleModelInfeasible) {
+  GeometricInstanceOptions o;
+  o.num_nodes = 200;
+  o.num_targets = 600;
+  const CoverageGraph g = RandomGeometricCoverageInstance(1, o).graph;
+  for (const double limit : {0.1, 0.3, 0.5}) {
+    SCOPED_TRACE(limit);
+    CbcReferenceOptions options;
+    options.time_limit_seconds = limit;
+    const CbcReferenceResult r = SolvePostmanIpWithCbc(g, options);
+    EXPECT_TRUE(r.status == CbcReferenceStatus::kTimeLimit ||
+                r.status == CbcReferenceStatus::kOptimal)
+        << CbcReferenceStatusName(r.status) << ": " << r.message;
+  }
+}
+
 TEST(CbcReference, OptimalSolveReportsRootBoundsBelowTheOptimum) {
   RppInstanceOptions o;
   o.min_nodes = o.max_nodes = 12;
