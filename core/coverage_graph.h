@@ -107,8 +107,8 @@ class CoverageGraph {
   int32_t CountObservedTargets() const;
   // Throws InputError (prefixed by `context`) when any invariant above is
   // broken: sizes, index ranges, sorted sets, costs in [0, kMaxArcCost]
-  // with a sum <= kMaxTotalArcCost, a valid depot. The message names the first broken invariant, the arc or
-  // node index and the offending value.
+  // with a sum <= kMaxTotalArcCost, a valid depot. The message names the
+  // first broken invariant, the arc or node index and the offending value.
   void Validate(const std::string& context) const;
 
   // Sets `key` to `value`, replacing an existing entry in place.

@@ -900,7 +900,8 @@ TEST_F(CoverageGraphFile, LoadValidatesTheGraphItReads) {
       << LoadError(path);
 }
 
-TEST_F(CoverageGraphFile, LoadRejectsNonFiniteNegativeAndHugeCostsNamingTheArc) {
+TEST_F(CoverageGraphFile,
+       LoadRejectsNonFiniteNegativeAndHugeCostsNamingTheArc) {
   const CoverageGraph g = SmallGraph();
   const std::string path = Path("costs.cwg");
   SaveCoverageGraph(g, path);
@@ -924,7 +925,9 @@ TEST_F(CoverageGraphFile, LoadRejectsNonFiniteNegativeAndHugeCostsNamingTheArc) 
   for (const Case& c : cases) {
     SCOPED_TRACE(c.expected);
     std::string bytes = saved;
-    for (const auto& [arc, cost] : c.costs) PutLE<double>(&bytes, cost_at(arc), cost);
+    for (const auto& [arc, cost] : c.costs) {
+      PutLE<double>(&bytes, cost_at(arc), cost);
+    }
     Reseal(&bytes);
     WriteBytes(path, bytes);
     EXPECT_EQ(LoadError(path),

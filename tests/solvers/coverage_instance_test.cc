@@ -341,11 +341,12 @@ arcs 3
     EXPECT_EQ(arc.cost, 0.0);
 }
 
-// Arc line i (0-based) of `costs.size()` arcs 0 -> 0 with the given cost
-// texts; the header takes lines 1-5, so arc i is on line 6 + i.
+// An instance of one node and one self-loop per cost text; the header takes
+// lines 1-5, so arc i (0-based) is on line 6 + i.
 std::string SelfLoops(const std::vector<std::string> &costs) {
-  std::string text = "coverwalk-instance 1\nnodes 1\ndepot 0\ntargets 0\narcs " +
-                     std::to_string(costs.size()) + "\n";
+  std::string text =
+      "coverwalk-instance 1\nnodes 1\ndepot 0\ntargets 0\narcs " +
+      std::to_string(costs.size()) + "\n";
   for (const std::string &c : costs)
     text += "0 0 " + c + " 0\n";
   return text;
