@@ -153,7 +153,9 @@ int main(int argc, char** argv) {
         "%-16s IP(1) ours (clp, with presolve) / CBC: time %.3f, objective "
         "%s\n",
         name.c_str(), ours_clp_ip1 / cbc.seconds,
-        Cell(ours_clp_ip1_objective / cbc_cost).c_str());
+        Cell(std::isfinite(cbc_cost) ? ours_clp_ip1_objective / cbc_cost
+                                     : std::nan(""))
+            .c_str());
     std::fflush(stdout);
   }
   return 0;
