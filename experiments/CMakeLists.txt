@@ -12,6 +12,7 @@ add_library(coverwalk_experiments
   result_folder.cc
   solve_command.cc
   verify_command.cc
+  walk_csv.cc
   walk_verifier.cc
   plan_summary.cc table_command.cc sweep_command.cc
 )

@@ -10,7 +10,6 @@
 #include <utility>
 
 #include "core/errors.h"
-#include "core/geometry.h"
 #include "experiments/experiment_config.h"
 #include "experiments/result_files.h"
 #include "solvers/coverage_instance.h"
@@ -29,30 +28,6 @@ CoverageGraph LoadGraphOrInstance(const std::string& path) {
     return LoadCoverageGraph(path);
   }
   return ReadCoverageInstance(path);
-}
-
-std::string WalkCsv(const CoverageGraph& graph, const Walk& walk) {
-  std::ostringstream out;
-  out.precision(12);
-  out << "step,arc,x,y,z,yaw_deg,pitch_deg,length_m\n";
-  auto row = [&](size_t step, int32_t arc, int32_t node, double yaw,
-                 double length) {
-    const Configuration& q = graph.nodes[static_cast<size_t>(node)];
-    out << step << "," << arc << "," << q.position.x() << ","
-        << q.position.y() << "," << q.position.z() << "," << yaw * 180.0 / kPi
-        << "," << q.pitch * 180.0 / kPi << "," << length << "\n";
-  };
-  double length = 0.0;
-  const double first_yaw =
-      walk.arcs.empty() ? 0.0
-                        : graph.arcs[static_cast<size_t>(walk.arcs[0])].yaw;
-  row(0, -1, graph.depot, first_yaw, 0.0);
-  for (size_t k = 0; k < walk.arcs.size(); ++k) {
-    const GraphArc& arc = graph.arcs[static_cast<size_t>(walk.arcs[k])];
-    length += arc.cost;
-    row(k + 1, walk.arcs[k], arc.head, arc.yaw, length);
-  }
-  return out.str();
 }
 
 void WritePostmanSolutionJson(const PostmanSolution& s, JsonWriter* json) {

@@ -5,7 +5,7 @@
 // is recognised by its first bytes) and writes into DIR
 //   summary.json        cost, bound, gap, status, times and counts per mode;
 //   walk_approx.csv     one row per waypoint of the approximate walk,
-//   walk_exact.csv      and of the exact walk (see WalkCsv).
+//   walk_exact.csv      and of the exact walk (WalkCsv, walk_csv.h).
 // Files are written atomically; a mode without a walk writes no walk file.
 // Progress lines of the branch-and-cut go to stderr unless --quiet.
 #pragma once
@@ -16,6 +16,7 @@
 
 #include "core/coverage_graph.h"
 #include "experiments/command.h"
+#include "experiments/walk_csv.h"  // WalkCsv, the walk files written
 #include "solvers/postman_solver.h"
 #include "solvers/walk.h"
 
@@ -43,13 +44,6 @@ int RunSolve(const SolveArgs& args, std::ostream& out);
 
 // Loads a .cwg graph (by its "CWGRAPH" magic) or a coverage instance.
 CoverageGraph LoadGraphOrInstance(const std::string& path);
-
-// The waypoints of `walk`: a header line
-//   step,arc,x,y,z,yaw_deg,pitch_deg,length_m
-// then row 0 at the depot (arc -1, yaw of the first arc) and one row per
-// arc at its head (the arc id, its yaw, the head's pitch, the cumulative
-// cost). Positions are the graph's node positions.
-std::string WalkCsv(const CoverageGraph& graph, const Walk& walk);
 
 // The per-mode block of summary.json (an object).
 class JsonWriter;

@@ -41,19 +41,33 @@ double AngleDifference(double a, double b) {
   return std::abs(d);
 }
 
-// What one distinct arc of the walk gives when re-simulated.
-struct ArcCheck {
+// One distinct leg of the walk as flown: the arc of a step between two
+// poses (its graph nodes, or the rows before and at the step), and what its
+// re-simulation gives.
+struct Leg {
   int32_t arc = -1;
-  size_t first_position = 0;  // first walk position travelling it
+  size_t first_step = 0;  // first step (1-based) travelling it
+  Configuration from;
+  Configuration to;
+  double yaw = 0.0;           // the yaw the sonar is simulated with
+  bool first_of_arc = true;   // the graph-arc checks (yaw) run once per arc
   bool outside_cspace = false;
+  bool from_outside = false;  // which end left the box (the first one)
   bool collides = false;
   bool yaw_mismatch = false;
-  double model_yaw = 0.0;
+  double model_yaw = 0.0;     // psi_uv of the arc's graph nodes
   std::vector<int32_t> observed;
   int64_t cached_only = 0;
   int64_t simulated_only = 0;
   ObserveStats observe;
 };
+
+bool SamePose(const Configuration& a, const Configuration& b) {
+  return a.position.x() == b.position.x() && a.position.y() == b.position.y() &&
+         a.position.z() == b.position.z() && a.pitch == b.pitch;
+}
+
+std::string Degrees(double rad) { return Num(rad * 180.0 / kPi) + " deg"; }
 
 // Sizes of a \ b and b \ a for ascending sets.
 void SetDifferenceSizes(const std::vector<int32_t>& a,
@@ -96,11 +110,13 @@ class Collector {
   size_t max_;
 };
 
-std::string ArcName(const CoverageGraph& graph, size_t position, int32_t arc) {
+// "step k: arc A (node t -> node h)", k the 1-based step (the walk CSV's
+// step column).
+std::string ArcName(const CoverageGraph& graph, size_t step, int32_t arc) {
   const GraphArc& a = graph.arcs[static_cast<size_t>(arc)];
-  return "walk position " + std::to_string(position) + ": arc " +
-         std::to_string(arc) + " (node " + std::to_string(a.tail) +
-         " -> node " + std::to_string(a.head) + ")";
+  return "step " + std::to_string(step) + ": arc " + std::to_string(arc) +
+         " (node " + std::to_string(a.tail) + " -> node " +
+         std::to_string(a.head) + ")";
 }
 
 void CheckBelongs(const InspectionProblem& problem,
@@ -134,6 +150,14 @@ bool WalkVerifyOptions::IsValid(std::string* error) const {
   if (!(yaw_tolerance >= 0.0) || std::isinf(yaw_tolerance)) {
     out << "yaw_tolerance must be a finite angle >= 0 rad, got "
         << yaw_tolerance;
+  } else if (!(waypoint_position_tolerance >= 0.0)) {
+    out << "waypoint_position_tolerance must be >= 0 m (infinity disables), "
+           "got "
+        << waypoint_position_tolerance;
+  } else if (!(waypoint_angle_tolerance >= 0.0)) {
+    out << "waypoint_angle_tolerance must be >= 0 rad (infinity disables), "
+           "got "
+        << waypoint_angle_tolerance;
   } else if (!(cost_tolerance >= 0.0)) {
     out << "cost_tolerance must be >= 0 (relative; infinity disables), got "
         << cost_tolerance;
@@ -183,8 +207,14 @@ std::string WalkVerifyResult::FullReport() const {
     << " distinct)\n"
     << "  invalid arc ids:         " << invalid_arc_ids << "\n"
     << "  breaks:                  " << breaks << "\n"
-    << "  closed at depot:         " << (closed_at_depot ? "yes" : "no") << "\n"
-    << "  colliding arcs:          " << collision_arcs << "\n"
+    << "  closed at depot:         " << (closed_at_depot ? "yes" : "no") << "\n";
+  if (waypoints > 0) {
+    s << "  waypoints:               " << waypoints << " rows, "
+      << misnumbered_rows << " misnumbered, " << mismatched_rows
+      << " off the graph, " << length_mismatch_rows
+      << " with a wrong length\n";
+  }
+  s << "  colliding arcs:          " << collision_arcs << "\n"
     << "  arcs outside C-space:    " << outside_cspace_arcs << "\n"
     << "  arcs with wrong yaw:     " << yaw_mismatch_arcs << "\n"
     << "  structure nodes:         " << num_targets << " ("
@@ -215,14 +245,163 @@ std::string WalkVerifyResult::FullReport() const {
   return s.str();
 }
 
-WalkVerifyResult VerifyWalk(const InspectionProblem& problem,
-                            const CoverageGraph& graph, const Walk& walk,
-                            const WalkVerifyOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  std::string error;
-  if (!options.IsValid(&error)) throw InputError("verify: " + error);
-  CheckBelongs(problem, graph);
+namespace {
 
+// Row k of `rows` against the graph: the step column, the pose (q0's for
+// row 0, the head of the row's arc otherwise), the yaw and the cumulative
+// length (see the header comment). Rows of out-of-range arcs are left to the
+// structure check; lengths are not compared from the first such row on.
+void CheckWaypoints(const CoverageGraph& graph,
+                    const std::vector<WalkWaypoint>& rows,
+                    const WalkVerifyOptions& options, WalkVerifyResult* result,
+                    Collector* collect) {
+  const int32_t num_arcs = graph.num_arcs();
+  auto valid = [&](int32_t a) { return a >= 0 && a < num_arcs; };
+  result->waypoints = static_cast<int64_t>(rows.size());
+
+  size_t first_misnumbered = 0;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k].step == static_cast<int64_t>(k)) continue;
+    if (result->misnumbered_rows++ == 0) first_misnumbered = k;
+  }
+  if (result->misnumbered_rows > 0) {
+    const size_t k = first_misnumbered;
+    collect->Problem(
+        "step " + std::to_string(k) + ": the row's step column says " +
+        std::to_string(rows[k].step) + ", expected " + std::to_string(k) +
+        " (rows are numbered 0, 1, 2, ... in file order; " +
+        std::to_string(result->misnumbered_rows) +
+        " rows in all are misnumbered: is a row missing, repeated or out of "
+        "order?)");
+  }
+
+  const std::string tolerances =
+      " (tolerances " + Num(options.waypoint_position_tolerance) + " m, " +
+      Degrees(options.waypoint_angle_tolerance) + "): ";
+  double cumulative = 0.0;  // L_k from the graph's node positions
+  bool lengths_known = true;
+  size_t first_bad_length = 0;
+  double first_bad_expected = 0.0;
+  for (size_t k = 0; k < rows.size(); ++k) {
+    const WalkWaypoint& row = rows[k];
+    int32_t node = graph.depot;
+    std::string name =
+        "step 0 (q0, the depot node " + std::to_string(graph.depot) + ")";
+    int32_t yaw_arc = -1;  // the arc whose yaw the row must carry
+    if (k == 0) {
+      if (rows.size() > 1 && valid(rows[1].arc)) yaw_arc = rows[1].arc;
+    } else {
+      if (!valid(row.arc)) {
+        lengths_known = false;
+        continue;
+      }
+      const GraphArc& arc = graph.arcs[static_cast<size_t>(row.arc)];
+      node = arc.head;
+      yaw_arc = row.arc;
+      cumulative += (graph.nodes[static_cast<size_t>(arc.head)].position -
+                     graph.nodes[static_cast<size_t>(arc.tail)].position)
+                        .norm();
+      name = "step " + std::to_string(k) + " (arc " +
+             std::to_string(row.arc) + ", node " + std::to_string(arc.tail) +
+             " -> node " + std::to_string(arc.head) + ")";
+    }
+    const Configuration& q = graph.nodes[static_cast<size_t>(node)];
+    std::vector<std::string> off;
+    const double distance = (row.pose.position - q.position).norm();
+    if (!(distance <= options.waypoint_position_tolerance)) {
+      off.push_back("position " + Point(row.pose.position) + " m is " +
+                    Num(distance) + " m from node " + std::to_string(node) +
+                    "'s " + Point(q.position) + " m");
+    }
+    if (!(AngleDifference(row.pose.pitch, q.pitch) <=
+          options.waypoint_angle_tolerance)) {
+      off.push_back("pitch " + Degrees(row.pose.pitch) + ", node " +
+                    std::to_string(node) + "'s is " + Degrees(q.pitch));
+    }
+    if (yaw_arc >= 0) {
+      const double yaw = graph.arcs[static_cast<size_t>(yaw_arc)].yaw;
+      if (!(AngleDifference(row.yaw, yaw) <= options.waypoint_angle_tolerance)) {
+        off.push_back("yaw " + Degrees(row.yaw) + ", arc " +
+                      std::to_string(yaw_arc) + "'s is " + Degrees(yaw));
+      }
+    }
+    if (!off.empty()) {
+      ++result->mismatched_rows;
+      std::string text = name + " does not match the graph" + tolerances;
+      for (size_t i = 0; i < off.size(); ++i) {
+        text += (i == 0 ? "" : "; ") + off[i];
+      }
+      collect->Problem(text);
+    }
+    if (lengths_known) {
+      const double bound = options.cost_tolerance * std::max(cumulative, 1.0);
+      if (!(std::abs(row.length - cumulative) <= bound)) {
+        if (result->length_mismatch_rows++ == 0) {
+          first_bad_length = k;
+          first_bad_expected = cumulative;
+        }
+      }
+    }
+  }
+  if (result->length_mismatch_rows > 0) {
+    const size_t k = first_bad_length;
+    const double bound =
+        options.cost_tolerance * std::max(first_bad_expected, 1.0);
+    collect->Problem(
+        "step " + std::to_string(k) + ": length_m " + Num(rows[k].length) +
+        " m differs from the cumulative length re-measured from the graph, " +
+        Num(first_bad_expected) + " m, by more than " + Num(bound) + " m (" +
+        std::to_string(result->length_mismatch_rows) + " of " +
+        std::to_string(rows.size()) + " rows differ)");
+  }
+}
+
+// The distinct legs of the walk, in order of first travel: the in-range
+// arcs between their graph nodes (rows == nullptr), or between the rows
+// before and at their step.
+std::vector<Leg> DistinctLegs(const CoverageGraph& graph,
+                              const std::vector<int32_t>& arcs,
+                              const std::vector<WalkWaypoint>* rows) {
+  const int32_t num_arcs = graph.num_arcs();
+  std::vector<Leg> legs;
+  // Per arc, its legs (indices into `legs`).
+  std::vector<std::vector<int32_t>> of_arc(static_cast<size_t>(num_arcs));
+  for (size_t i = 0; i < arcs.size(); ++i) {
+    const int32_t id = arcs[i];
+    if (id < 0 || id >= num_arcs) continue;
+    const GraphArc& arc = graph.arcs[static_cast<size_t>(id)];
+    Leg leg;
+    leg.arc = id;
+    leg.first_step = i + 1;
+    if (rows == nullptr) {
+      leg.from = graph.nodes[static_cast<size_t>(arc.tail)];
+      leg.to = graph.nodes[static_cast<size_t>(arc.head)];
+      leg.yaw = ArcYaw(leg.from.position, leg.to.position, arc.yaw);
+    } else {
+      leg.from = (*rows)[i].pose;
+      leg.to = (*rows)[i + 1].pose;
+      leg.yaw = (*rows)[i + 1].yaw;
+    }
+    std::vector<int32_t>& same_arc = of_arc[static_cast<size_t>(id)];
+    const bool seen = std::any_of(
+        same_arc.begin(), same_arc.end(), [&](int32_t other) {
+          const Leg& o = legs[static_cast<size_t>(other)];
+          return SamePose(o.from, leg.from) && SamePose(o.to, leg.to) &&
+                 o.yaw == leg.yaw;
+        });
+    if (seen) continue;
+    leg.first_of_arc = same_arc.empty();
+    same_arc.push_back(static_cast<int32_t>(legs.size()));
+    legs.push_back(std::move(leg));
+  }
+  return legs;
+}
+
+WalkVerifyResult Verify(const InspectionProblem& problem,
+                        const CoverageGraph& graph, const Walk& walk,
+                        const std::vector<WalkWaypoint>* rows,
+                        const WalkVerifyOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
   WalkVerifyResult result;
   Collector collect(&result, options.max_messages);
   const std::vector<int32_t>& arcs = walk.arcs;
@@ -231,12 +410,13 @@ WalkVerifyResult VerifyWalk(const InspectionProblem& problem,
   result.walk_arcs = static_cast<int64_t>(arcs.size());
   result.walk_cost = walk.cost;
 
-  // Structure: ids, chain, closure.
+  // Structure: ids, chain, closure. Step k (1-based) travels arcs[k - 1].
   for (size_t i = 0; i < arcs.size(); ++i) {
+    const size_t step = i + 1;
     if (!valid(arcs[i])) {
       ++result.invalid_arc_ids;
       collect.Problem(
-          "walk position " + std::to_string(i) + ": arc id " +
+          "step " + std::to_string(step) + ": arc id " +
           std::to_string(arcs[i]) +
           " is out of range [0, num_arcs = " + std::to_string(num_arcs) + ")");
       continue;
@@ -250,8 +430,8 @@ WalkVerifyResult VerifyWalk(const InspectionProblem& problem,
       const GraphArc& next = graph.arcs[static_cast<size_t>(arcs[i + 1])];
       if (arc.head != next.tail) {
         ++result.breaks;
-        collect.Problem("walk positions " + std::to_string(i) + " -> " +
-                        std::to_string(i + 1) + ": arc " +
+        collect.Problem("steps " + std::to_string(step) + " -> " +
+                        std::to_string(step + 1) + ": arc " +
                         std::to_string(arcs[i]) + " ends at node " +
                         std::to_string(arc.head) + " but arc " +
                         std::to_string(arcs[i + 1]) + " starts at node " +
@@ -270,110 +450,101 @@ WalkVerifyResult VerifyWalk(const InspectionProblem& problem,
       result.closed_at_depot = false;
       collect.Problem(
           "walk does not start at the depot (node " + depot + "): " +
-          (valid(first) ? ArcName(graph, 0, first) + " starts at node " +
+          (valid(first) ? ArcName(graph, 1, first) + " starts at node " +
                               std::to_string(graph.arcs[first].tail)
                         : "its first arc id is out of range"));
     }
     if (!valid(last) ||
         graph.arcs[static_cast<size_t>(last)].head != graph.depot) {
       result.closed_at_depot = false;
-      const size_t pos = arcs.size() - 1;
       collect.Problem("walk does not end at the depot (node " + depot + "): " +
                       (valid(last)
-                           ? ArcName(graph, pos, last) + " ends at node " +
+                           ? ArcName(graph, arcs.size(), last) +
+                                 " ends at node " +
                                  std::to_string(graph.arcs[last].head)
                            : "its last arc id is out of range"));
     }
   }
 
-  // Distinct in-range arcs, in order of first travel.
-  std::vector<ArcCheck> checks;
-  {
-    std::vector<int32_t> slot(static_cast<size_t>(num_arcs), -1);
-    for (size_t i = 0; i < arcs.size(); ++i) {
-      if (!valid(arcs[i])) continue;
-      int32_t& s = slot[static_cast<size_t>(arcs[i])];
-      if (s >= 0) continue;
-      s = static_cast<int32_t>(checks.size());
-      ArcCheck check;
-      check.arc = arcs[i];
-      check.first_position = i;
-      checks.push_back(std::move(check));
-    }
-  }
-  result.distinct_arcs = static_cast<int64_t>(checks.size());
+  if (rows != nullptr) CheckWaypoints(graph, *rows, options, &result, &collect);
 
-  // Re-simulation, one slot per distinct arc.
+  std::vector<Leg> legs = DistinctLegs(graph, arcs, rows);
+  result.distinct_arcs = static_cast<int64_t>(legs.size());
+
+  // Re-simulation, one slot per distinct leg.
   const SonarModel& sonar = problem.sonar();
   const CspaceBox& cspace = problem.cspace();
   const CollisionChecker& collisions = problem.scene().collisions();
   const double radius = problem.validator().vehicle().radius;
-  ParallelFor(static_cast<int>(checks.size()), options.threads, [&](int c) {
-    ArcCheck& check = checks[static_cast<size_t>(c)];
-    const GraphArc& arc = graph.arcs[static_cast<size_t>(check.arc)];
-    const Configuration& u = graph.nodes[static_cast<size_t>(arc.tail)];
-    const Configuration& v = graph.nodes[static_cast<size_t>(arc.head)];
+  ParallelFor(static_cast<int>(legs.size()), options.threads, [&](int l) {
+    Leg& leg = legs[static_cast<size_t>(l)];
+    const GraphArc& arc = graph.arcs[static_cast<size_t>(leg.arc)];
     if (options.check_cspace) {
-      check.outside_cspace = !cspace.Contains(u) || !cspace.Contains(v);
+      leg.from_outside = !cspace.Contains(leg.from);
+      leg.outside_cspace = leg.from_outside || !cspace.Contains(leg.to);
     }
     if (options.check_collisions) {
-      check.collides =
-          collisions.CapsuleCollides(u.position, v.position, radius);
+      leg.collides = collisions.CapsuleCollides(leg.from.position,
+                                                leg.to.position, radius);
     }
-    check.model_yaw = ArcYaw(u.position, v.position, arc.yaw);
-    if (options.check_yaw) {
-      check.yaw_mismatch =
-          !(AngleDifference(check.model_yaw, arc.yaw) <= options.yaw_tolerance);
+    leg.model_yaw =
+        ArcYaw(graph.nodes[static_cast<size_t>(arc.tail)].position,
+               graph.nodes[static_cast<size_t>(arc.head)].position, arc.yaw);
+    if (options.check_yaw && leg.first_of_arc) {
+      leg.yaw_mismatch =
+          !(AngleDifference(leg.model_yaw, arc.yaw) <= options.yaw_tolerance);
     }
-    check.observed = sonar.ObserveArc(u, v, check.model_yaw, &check.observe);
-    SetDifferenceSizes(check.observed, graph.Observations(check.arc),
-                       &check.simulated_only, &check.cached_only);
+    leg.observed = sonar.ObserveArc(leg.from, leg.to, leg.yaw, &leg.observe);
+    SetDifferenceSizes(leg.observed, graph.Observations(leg.arc),
+                       &leg.simulated_only, &leg.cached_only);
   });
 
   // Motion problems and set warnings, in order of first travel.
   std::vector<uint8_t> seen(static_cast<size_t>(graph.num_targets), 0);
-  for (const ArcCheck& check : checks) {
-    const GraphArc& arc = graph.arcs[static_cast<size_t>(check.arc)];
-    const std::string name = ArcName(graph, check.first_position, check.arc);
-    if (check.outside_cspace) {
+  for (const Leg& leg : legs) {
+    const GraphArc& arc = graph.arcs[static_cast<size_t>(leg.arc)];
+    const std::string name = ArcName(graph, leg.first_step, leg.arc);
+    if (leg.outside_cspace) {
       ++result.outside_cspace_arcs;
-      const Configuration& u = graph.nodes[static_cast<size_t>(arc.tail)];
-      const Configuration& v = graph.nodes[static_cast<size_t>(arc.head)];
-      const bool tail_out = !cspace.Contains(u);
-      const Configuration& q = tail_out ? u : v;
-      collect.Problem(name + " leaves the C-space box: node " +
-                      std::to_string(tail_out ? arc.tail : arc.head) + " at " +
-                      Point(q.position) + " m, pitch " + Num(q.pitch) + " rad");
+      const Configuration& q = leg.from_outside ? leg.from : leg.to;
+      const std::string where =
+          rows == nullptr
+              ? "node " +
+                    std::to_string(leg.from_outside ? arc.tail : arc.head)
+              : "the waypoint of step " +
+                    std::to_string(leg.first_step - (leg.from_outside ? 1 : 0));
+      collect.Problem(name + " leaves the C-space box: " + where + " at " +
+                      Point(q.position) + " m, pitch " + Degrees(q.pitch));
     }
-    if (check.collides) {
+    if (leg.collides) {
       ++result.collision_arcs;
       collect.Problem(name + " collides: the vehicle sphere (radius " +
                       Num(radius) + " m) swept along it touches the scene");
     }
-    if (check.yaw_mismatch) {
+    if (leg.yaw_mismatch) {
       ++result.yaw_mismatch_arcs;
       collect.Problem(name + " stores yaw " + Num(arc.yaw) +
                       " rad but the vehicle travels it at " +
-                      Num(check.model_yaw) + " rad");
+                      Num(leg.model_yaw) + " rad");
     }
-    if (check.cached_only != 0 || check.simulated_only != 0) {
+    if (leg.cached_only != 0 || leg.simulated_only != 0) {
       ++result.arcs_with_set_mismatch;
-      result.cached_only_observations += check.cached_only;
-      result.simulated_only_observations += check.simulated_only;
+      result.cached_only_observations += leg.cached_only;
+      result.simulated_only_observations += leg.simulated_only;
       const std::string text =
           name +
           ": the cached observation set differs from the "
           "re-simulated one (" +
-          std::to_string(check.cached_only) + " cached only, " +
-          std::to_string(check.simulated_only) + " re-simulated only)";
+          std::to_string(leg.cached_only) + " cached only, " +
+          std::to_string(leg.simulated_only) + " re-simulated only)";
       if (options.fail_on_set_mismatch) {
         collect.Problem(text);
       } else {
         collect.Warning(text);
       }
     }
-    for (const int32_t k : check.observed) seen[static_cast<size_t>(k)] = 1;
-    result.observe += check.observe;
+    for (const int32_t k : leg.observed) seen[static_cast<size_t>(k)] = 1;
+    result.observe += leg.observe;
   }
 
   // Coverage.
@@ -412,10 +583,10 @@ WalkVerifyResult VerifyWalk(const InspectionProblem& problem,
                     "by the walk");
   }
 
-  // Cost.
+  // Cost; for rows, the last row's length check above is this check.
   result.cost_mismatch = result.walk_cost - result.length;
   const double bound = options.cost_tolerance * std::max(result.length, 1.0);
-  if (!(std::abs(result.cost_mismatch) <= bound)) {
+  if (rows == nullptr && !(std::abs(result.cost_mismatch) <= bound)) {
     collect.Problem("walk cost " + Num(result.walk_cost) +
                     " m differs from its re-measured length " +
                     Num(result.length) + " m by more than " + Num(bound) +
@@ -430,6 +601,34 @@ WalkVerifyResult VerifyWalk(const InspectionProblem& problem,
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();
   return result;
+}
+
+void CheckInputs(const InspectionProblem& problem, const CoverageGraph& graph,
+                 const WalkVerifyOptions& options) {
+  std::string error;
+  if (!options.IsValid(&error)) throw InputError("verify: " + error);
+  CheckBelongs(problem, graph);
+}
+
+}  // namespace
+
+WalkVerifyResult VerifyWalk(const InspectionProblem& problem,
+                            const CoverageGraph& graph, const Walk& walk,
+                            const WalkVerifyOptions& options) {
+  CheckInputs(problem, graph, options);
+  return Verify(problem, graph, walk, nullptr, options);
+}
+
+WalkVerifyResult VerifyWaypoints(const InspectionProblem& problem,
+                                 const CoverageGraph& graph,
+                                 const std::vector<WalkWaypoint>& rows,
+                                 const WalkVerifyOptions& options) {
+  CheckInputs(problem, graph, options);
+  if (rows.empty()) {
+    throw InputError(
+        "verify: no waypoints (a walk CSV has at least row 0, q0)");
+  }
+  return Verify(problem, graph, WalkOfWaypoints(rows), &rows, options);
 }
 
 }  // namespace coverwalk

@@ -213,25 +213,88 @@ TEST_F(SolveAndVerifyCli, WalkWithoutItsFirstArcFailsWithCode3AtTheDepot) {
                        "message:                 walk does not "
                        "start at the depot (node "))
       << Describe(run);
-  // The reported cumulative cost still includes the removed arc.
-  EXPECT_TRUE(Contains(run.out, "differs from its re-measured length"))
+  // The reported cumulative lengths still include the removed arc.
+  EXPECT_TRUE(Contains(run.out, "step 1: length_m ")) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "differs from the cumulative length "
+                                "re-measured from the graph"))
       << Describe(run);
 }
 
 TEST_F(SolveAndVerifyCli, WalkWithAMiddleRowRemovedFailsWithCode3AtTheBreak) {
   const std::string csv = ReadAll(Walk("exact"));
   ASSERT_GE(Lines(csv).size(), 5u);  // header, depot row, >= 3 arcs
-  // Line 3 is walk position 1; without it positions 0 and 1 (the old 2) no
-  // longer meet.
+  // Line 3 is step 1; without it steps 1 and 2 (the old 2 and 3) no longer
+  // meet.
   const std::string walk =
       dir_->Write("no_middle_arc/walk.csv", WithoutLine(csv, 3));
   const RunResult run = Verify(walk);
   EXPECT_EQ(run.exit_code, kExitVerificationFailed) << Describe(run);
   EXPECT_TRUE(Contains(run.out, "breaks:                  1")) << Describe(run);
   EXPECT_TRUE(Contains(run.out,
-                       "message:                 walk positions 0 "
-                       "-> 1: arc "))
+                       "message:                 steps 1 -> 2: arc "))
       << Describe(run);
+}
+
+// `csv` with field `field` (0 = step, ..., 7 = length_m) of the row of step
+// `step` replaced by `value`.
+std::string WithField(const std::string& csv, size_t step, size_t field,
+                      const std::string& value) {
+  std::vector<std::string> lines = Lines(csv);
+  std::string text;
+  for (size_t i = 0; i < lines.size(); ++i) {
+    if (i == step + 1) {
+      std::vector<std::string> fields;
+      std::istringstream in(lines[i]);
+      std::string f;
+      while (std::getline(in, f, ',')) fields.push_back(f);
+      fields.at(field) = value;
+      std::string row;
+      for (size_t j = 0; j < fields.size(); ++j) {
+        row += (j == 0 ? "" : ",") + fields[j];
+      }
+      lines[i] = row;
+    }
+    text += lines[i] + "\n";
+  }
+  return text;
+}
+
+// Field `field` of the row of `step`, as a number.
+double FieldOf(const std::string& csv, size_t step, size_t field) {
+  std::istringstream in(Lines(csv).at(step + 1));
+  std::string f;
+  for (size_t j = 0; j <= field; ++j) std::getline(in, f, ',');
+  return std::stod(f);
+}
+
+TEST_F(SolveAndVerifyCli, EditedWaypointsFailWithCode3NamingTheStep) {
+  const std::string csv = ReadAll(Walk("exact"));
+  ASSERT_GE(Lines(csv).size(), 8u);  // header, depot row, >= 6 arcs
+  struct Case {
+    std::string name;
+    std::string text;
+    std::string named;  // the problem's start
+  };
+  const std::string x5 = std::to_string(FieldOf(csv, 5, 2) + 3.0);
+  const std::string yaw5 = std::to_string(FieldOf(csv, 5, 5) + 90.0);
+  const std::string z0 = std::to_string(FieldOf(csv, 0, 4) + 1.0);
+  const std::vector<Case> cases = {
+      {"moved_3m", WithField(csv, 5, 2, x5), "step 5 (arc "},
+      {"at_origin",
+       WithField(WithField(WithField(csv, 5, 2, "0"), 5, 3, "0"), 5, 4, "0"),
+       "step 5 (arc "},
+      {"yaw_turned", WithField(csv, 5, 5, yaw5), "step 5 (arc "},
+      {"q0_moved", WithField(csv, 0, 4, z0), "step 0 (q0, the depot node "},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.name);
+    const RunResult run = Verify(dir_->Write(c.name + "/walk.csv", c.text));
+    EXPECT_EQ(run.exit_code, kExitVerificationFailed) << Describe(run);
+    EXPECT_TRUE(Contains(run.out, "message:                 " + c.named))
+        << Describe(run);
+    EXPECT_TRUE(Contains(run.out, "does not match the graph (tolerances "))
+        << Describe(run);
+  }
 }
 
 TEST_F(SolveAndVerifyCli, VerifyOnAMalformedWalkCsvNamesTheFileAndLine) {

@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -16,6 +18,7 @@
 #include "core/inspection_problem.h"
 #include "core/procedural_structures.h"
 #include "core/roadmap_builder.h"
+#include "experiments/walk_csv.h"
 #include "solvers/cbc_reference.h"
 #include "solvers/walk.h"
 #include "tests/test_support.h"
@@ -210,7 +213,7 @@ TEST(VerifyWalk, ClosedWalkThatStartsAwayFromTheDepotIsNotClosedAtQ0) {
   EXPECT_EQ(r.covered_targets, 98);
 }
 
-TEST(VerifyWalk, MissingArcBreaksTheChainAtTheNamedPositions) {
+TEST(VerifyWalk, MissingArcBreaksTheChainAtTheNamedSteps) {
   Walk walk = EveryArcWalk(G());
   const int32_t removed = walk.arcs[3];
   walk.arcs.erase(walk.arcs.begin() + 3);
@@ -220,7 +223,8 @@ TEST(VerifyWalk, MissingArcBreaksTheChainAtTheNamedPositions) {
   EXPECT_FALSE(r.arcs_consistent);
   EXPECT_EQ(r.breaks, 1);
   EXPECT_TRUE(AnyContains(
-      r.problems, "walk positions 2 -> 3: arc " + std::to_string(walk.arcs[2]) +
+      // Steps count from 1, as the walk CSV's rows do.
+      r.problems, "steps 3 -> 4: arc " + std::to_string(walk.arcs[2]) +
                       " ends at node " +
                       std::to_string(G().arcs[removed].tail)))
       << r.FullReport();
@@ -285,7 +289,7 @@ TEST(VerifyWalk, ArcIdsOutOfRangeAreProblemsNotCrashes) {
   EXPECT_FALSE(r.closed_at_depot);
   EXPECT_TRUE(AnyContains(
       r.problems,
-      "walk position 1: arc id " + std::to_string(n) + " is out of range"))
+      "step 2: arc id " + std::to_string(n) + " is out of range"))
       << r.FullReport();
 
   Walk walk = EveryArcWalk(G());
@@ -443,6 +447,146 @@ TEST(VerifyWalk, GraphOfAnotherProblemIsAnInputError) {
                        "verify: graph"));
 }
 
+// --- Walk CSV rows (VerifyWaypoints) ---------------------------------------
+
+// The rows of the Euler walk, as `solve` and `plan` write them.
+std::vector<WalkWaypoint> EveryArcRows() {
+  return WalkWaypoints(G(), EveryArcWalk(G()));
+}
+
+TEST(VerifyWaypoints, RowsAsWrittenAndReadBackAreVerified) {
+  const Walk walk = EveryArcWalk(G());
+  std::istringstream csv(WalkCsv(G(), walk));
+  const std::vector<WalkWaypoint> rows = ParseWalkCsv(csv, "<test>");
+  ASSERT_EQ(rows.size(), walk.arcs.size() + 1);
+  const WalkVerifyResult r = VerifyWaypoints(P(), G(), rows);
+  EXPECT_TRUE(r.verified()) << r.FullReport();
+  EXPECT_EQ(r.waypoints, static_cast<int64_t>(rows.size()));
+  EXPECT_EQ(r.mismatched_rows, 0);
+  EXPECT_EQ(r.length_mismatch_rows, 0);
+  EXPECT_EQ(r.covered_targets, 98);
+  // Twelve significant digits leave the rows well inside the tolerances.
+  const std::vector<WalkWaypoint> exact = WalkWaypoints(G(), walk);
+  for (size_t k = 0; k < rows.size(); ++k) {
+    EXPECT_LT((rows[k].pose.position - exact[k].pose.position).norm(), 1e-9);
+    EXPECT_NEAR(rows[k].yaw, exact[k].yaw, 1e-10);
+  }
+}
+
+TEST(VerifyWaypoints, WaypointMovedThreeMetresFailsNamingItsStep) {
+  std::vector<WalkWaypoint> rows = EveryArcRows();
+  rows[5].pose.position.x() += 3.0;
+  const WalkVerifyResult r = VerifyWaypoints(P(), G(), rows);
+  EXPECT_FALSE(r.verified());
+  EXPECT_EQ(r.mismatched_rows, 1);
+  EXPECT_TRUE(AnyContains(r.problems, "step 5 (arc " +
+                                          std::to_string(rows[5].arc) +
+                                          ", node "))
+      << r.FullReport();
+  EXPECT_TRUE(AnyContains(r.problems, " m is 3 m from node ")) << r.FullReport();
+  // VerifyWalk, which flies the graph's nodes, knows nothing of the rows.
+  EXPECT_TRUE(VerifyWalk(P(), G(), WalkOfWaypoints(rows)).verified());
+}
+
+TEST(VerifyWaypoints, WaypointMovedIntoTheSphereIsOffTheGraphAndCollides) {
+  std::vector<WalkWaypoint> rows = EveryArcRows();
+  rows[5].pose.position = Vec3::Zero();  // the sphere's centre
+  const WalkVerifyResult r = VerifyWaypoints(P(), G(), rows);
+  EXPECT_FALSE(r.verified());
+  EXPECT_EQ(r.mismatched_rows, 1);
+  // Steps 5 and 6 are flown through the rows: both cross the surface.
+  EXPECT_EQ(r.collision_arcs, 2) << r.FullReport();
+  EXPECT_TRUE(AnyContains(r.problems, "step 5: arc ")) << r.FullReport();
+  EXPECT_TRUE(AnyContains(r.problems, "step 6: arc ")) << r.FullReport();
+}
+
+TEST(VerifyWaypoints, LegsAreFlownBetweenTheRowsNotTheGraphNodes) {
+  WalkVerifyOptions loose;
+  loose.waypoint_position_tolerance = std::numeric_limits<double>::infinity();
+  std::vector<WalkWaypoint> rows = EveryArcRows();
+  rows[5].pose.position = Vec3::Zero();
+  const WalkVerifyResult r = VerifyWaypoints(P(), G(), rows, loose);
+  EXPECT_EQ(r.mismatched_rows, 0);
+  EXPECT_EQ(r.collision_arcs, 2) << r.FullReport();
+  EXPECT_FALSE(r.verified());
+
+  // The sonar is simulated with the rows' yaw too: turned a quarter, the
+  // fans see other nodes than the graph's cached sets.
+  loose.waypoint_angle_tolerance = std::numeric_limits<double>::infinity();
+  std::vector<WalkWaypoint> turned = EveryArcRows();
+  for (WalkWaypoint& w : turned) w.yaw += kPi / 2;
+  const WalkVerifyResult t = VerifyWaypoints(P(), G(), turned, loose);
+  EXPECT_EQ(t.mismatched_rows, 0);
+  EXPECT_GT(t.arcs_with_set_mismatch, 0) << t.FullReport();
+}
+
+TEST(VerifyWaypoints, YawTurnedNinetyDegreesFailsNamingItsStep) {
+  std::vector<WalkWaypoint> rows = EveryArcRows();
+  rows[5].yaw += kPi / 2;
+  const WalkVerifyResult r = VerifyWaypoints(P(), G(), rows);
+  EXPECT_FALSE(r.verified());
+  EXPECT_EQ(r.mismatched_rows, 1);
+  EXPECT_TRUE(AnyContains(r.problems, "step 5 (arc ")) << r.FullReport();
+  EXPECT_TRUE(AnyContains(r.problems, "yaw ")) << r.FullReport();
+}
+
+TEST(VerifyWaypoints, PitchOffTheNodeFailsNamingItsStep) {
+  std::vector<WalkWaypoint> rows = EveryArcRows();
+  rows[7].pose.pitch += 0.1;
+  const WalkVerifyResult r = VerifyWaypoints(P(), G(), rows);
+  EXPECT_FALSE(r.verified());
+  EXPECT_EQ(r.mismatched_rows, 1);
+  EXPECT_TRUE(AnyContains(r.problems, "step 7 (arc ")) << r.FullReport();
+  EXPECT_TRUE(AnyContains(r.problems, "pitch ")) << r.FullReport();
+}
+
+TEST(VerifyWaypoints, FirstRowAwayFromQ0FailsAsStepZero) {
+  std::vector<WalkWaypoint> rows = EveryArcRows();
+  rows[0].pose.position.z() += 1.0;
+  const WalkVerifyResult r = VerifyWaypoints(P(), G(), rows);
+  EXPECT_FALSE(r.verified());
+  EXPECT_EQ(r.mismatched_rows, 1);
+  EXPECT_TRUE(AnyContains(r.problems, "step 0 (q0, the depot node " +
+                                          std::to_string(G().depot) + ")"))
+      << r.FullReport();
+}
+
+TEST(VerifyWaypoints, WrongLengthNamesTheFirstRowAndCountsTheRest) {
+  std::vector<WalkWaypoint> rows = EveryArcRows();
+  rows[4].length += 1.0;  // one cell
+  const WalkVerifyResult one = VerifyWaypoints(P(), G(), rows);
+  EXPECT_FALSE(one.verified());
+  EXPECT_EQ(one.length_mismatch_rows, 1);
+  EXPECT_EQ(one.num_problems, 1) << one.FullReport();
+  EXPECT_TRUE(AnyContains(one.problems, "step 4: length_m ")) << one.FullReport();
+
+  rows = EveryArcRows();
+  for (size_t k = 10; k < rows.size(); ++k) rows[k].length += 2.0;
+  const WalkVerifyResult drift = VerifyWaypoints(P(), G(), rows);
+  EXPECT_EQ(drift.length_mismatch_rows,
+            static_cast<int64_t>(rows.size()) - 10);
+  EXPECT_EQ(drift.num_problems, 1) << drift.FullReport();
+  EXPECT_TRUE(AnyContains(drift.problems, "step 10: length_m "))
+      << drift.FullReport();
+}
+
+TEST(VerifyWaypoints, MissingRowIsABreakAndMisnumberedSteps) {
+  std::vector<WalkWaypoint> rows = EveryArcRows();
+  rows.erase(rows.begin() + 3);
+  const WalkVerifyResult r = VerifyWaypoints(P(), G(), rows);
+  EXPECT_FALSE(r.verified());
+  EXPECT_EQ(r.breaks, 1);
+  EXPECT_EQ(r.misnumbered_rows, static_cast<int64_t>(rows.size()) - 3);
+  EXPECT_TRUE(AnyContains(r.problems,
+                          "step 3: the row's step column says 4, expected 3"))
+      << r.FullReport();
+}
+
+TEST(VerifyWaypoints, NoRowsIsAnInputError) {
+  EXPECT_TRUE(Contains(ErrorOf([&] { VerifyWaypoints(P(), G(), {}); }),
+                       "no waypoints"));
+}
+
 TEST(WalkVerifyOptions, RejectValuesOutsideTheirRanges) {
   std::string error;
   EXPECT_TRUE(WalkVerifyOptions().IsValid(&error)) << error;
@@ -454,6 +598,14 @@ TEST(WalkVerifyOptions, RejectValuesOutsideTheirRanges) {
   bad.yaw_tolerance = std::nan("");
   EXPECT_FALSE(bad.IsValid(&error));
   EXPECT_TRUE(Contains(error, "yaw_tolerance")) << error;
+  bad = WalkVerifyOptions();
+  bad.waypoint_position_tolerance = -1e-6;
+  EXPECT_FALSE(bad.IsValid(&error));
+  EXPECT_TRUE(Contains(error, "waypoint_position_tolerance")) << error;
+  bad = WalkVerifyOptions();
+  bad.waypoint_angle_tolerance = std::nan("");
+  EXPECT_FALSE(bad.IsValid(&error));
+  EXPECT_TRUE(Contains(error, "waypoint_angle_tolerance")) << error;
   bad = WalkVerifyOptions();
   bad.max_messages = -1;
   EXPECT_FALSE(bad.IsValid(&error));
