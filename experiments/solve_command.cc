@@ -112,6 +112,15 @@ std::string FormatNumber(double v) {
   out << v;
   return out.str();
 }
+
+// The mode's stdout line: its BriefReport and, for a mode without a walk,
+// why (e.g. the presolve's targets that no closed walk through the depot can
+// see, the first ones and their count), as summary.json's message says.
+std::string ModeLine(const PostmanSolution& s) {
+  std::string line = s.BriefReport();
+  if (!s.has_walk() && !s.message.empty()) line += "; " + s.message;
+  return line;
+}
 }  // namespace
 
 int RunSolve(const SolveArgs& args, std::ostream& out) {
@@ -160,13 +169,13 @@ int RunSolve(const SolveArgs& args, std::ostream& out) {
   PostmanSolution approx;
   if (want_approx) {
     approx = SolveApproximatePostman(graph, options);
-    out << approx.BriefReport() << "\n";
+    out << ModeLine(approx) << "\n";
     solutions.push_back(approx);
   }
   if (want_exact) {
     PostmanSolution exact =
         SolveExactPostman(graph, options, want_approx ? &approx : nullptr);
-    out << exact.BriefReport() << "\n";
+    out << ModeLine(exact) << "\n";
     solutions.push_back(std::move(exact));
   }
 

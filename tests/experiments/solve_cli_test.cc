@@ -459,6 +459,15 @@ TEST(SolveCli, UnreachableTargetIsAnInfeasibleStatusNamingItWithNoWalkFile) {
     EXPECT_EQ(JsonField(json, mode, "cost"), "null") << json;
     EXPECT_FALSE(fs::exists(out + "/walk_" + mode + ".csv"));
   }
+  // stdout says it too, on each mode's line.
+  for (const std::string& line : Lines(run.out)) {
+    if (!line.starts_with("approx") && !line.starts_with("exact")) continue;
+    EXPECT_TRUE(Contains(line, "infeasible")) << line;
+    EXPECT_TRUE(Contains(line, "1 target(s) observed only by arcs that no "
+                               "closed walk through the depot can use: 1"))
+        << Describe(run);
+  }
+  EXPECT_EQ(Lines(run.out).size(), 3u) << Describe(run);
 }
 
 TEST(SolveCli, BadInputExitsWith2NamesTheCulpritAndWritesNothing) {
