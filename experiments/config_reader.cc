@@ -222,14 +222,20 @@ std::optional<std::string> ClosestMatch(
         shorter >= 3 && (lower_candidate.starts_with(lower_word) ||
                          lower_word.starts_with(lower_candidate));
     const bool plausible =
-        prefix || (distance <= threshold &&
-                   distance < static_cast<int>(std::max<size_t>(shorter, 1)));
+        prefix ||
+        (distance <= threshold && distance < static_cast<int>(longer));
     if (plausible && distance < best_distance) {
       best = candidate;
       best_distance = distance;
     }
   }
   return best;
+}
+
+std::string DidYouMean(std::string_view word,
+                       const std::vector<std::string>& candidates) {
+  const std::optional<std::string> guess = ClosestMatch(word, candidates);
+  return guess ? "; did you mean " + Quoted(*guess) + "?" : std::string();
 }
 
 // ---------------------------------------------------------------------------
@@ -346,11 +352,9 @@ size_t ConfigValue::AsChoice(const std::vector<std::string>& names) const {
   for (size_t i = 0; i < names.size(); ++i) {
     if (names[i] == text) return i;
   }
-  std::string message = "unknown value " + Quoted(text);
-  if (std::optional<std::string> guess = ClosestMatch(text, names)) {
-    message += "; did you mean " + Quoted(*guess) + "?";
-  }
-  message += " (accepted: " + Join(names, ", ") + ")";
+  const std::string message = "unknown value " + Quoted(text) +
+                              DidYouMean(text, names) + " (accepted: " +
+                              Join(names, ", ") + ")";
   throw Error(message);
 }
 
@@ -559,10 +563,7 @@ void ConfigMap::Finish() {
     if (std::find(accepted_.begin(), accepted_.end(), key) != accepted_.end()) {
       continue;
     }
-    std::string message = "unknown key";
-    if (std::optional<std::string> guess = ClosestMatch(key, accepted_)) {
-      message += "; did you mean " + Quoted(*guess) + "?";
-    }
+    std::string message = "unknown key" + DidYouMean(key, accepted_);
     if (accepted_.empty()) {
       message += " (no keys are accepted here)";
     } else {

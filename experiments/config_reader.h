@@ -55,11 +55,19 @@ namespace coverwalk {
 int EditDistance(std::string_view a, std::string_view b);
 
 // The candidate closest to `word` by EditDistance, when it is close enough
-// to be a plausible misspelling: distance <= max(2, longer length / 3), or
-// one is a prefix of the other (at least 3 characters). Ties go to the
+// to be a plausible misspelling: distance <= max(2, longer length / 3) and
+// shorter than the longer of the two (so "kk" suggests "k", "x" does not),
+// or one is a prefix of the other (at least 3 characters). Ties go to the
 // earlier candidate.
 std::optional<std::string> ClosestMatch(
     std::string_view word, const std::vector<std::string>& candidates);
+
+// "; did you mean 'x'?" with x = ClosestMatch(word, candidates), or "" when
+// nothing is close: the one wording of every unknown-name message (config
+// keys and values, sweep file keys, command names), e.g.
+//   "unknown key" + DidYouMean(key, accepted) + " (accepted: ...)".
+std::string DidYouMean(std::string_view word,
+                       const std::vector<std::string>& candidates);
 
 // The accepted interval of a number; each bound inclusive or exclusive.
 struct Range {

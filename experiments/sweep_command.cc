@@ -27,6 +27,7 @@
 #include <thread>
 
 #include "core/errors.h"
+#include "experiments/config_reader.h"
 #include "experiments/experiment_config.h"
 #include "experiments/plan_summary.h"
 #include "experiments/result_files.h"
@@ -594,9 +595,10 @@ SweepSpec ReadSweepSpec(const std::string& path) {
           spec.plan_args.push_back(arg);
         }
       } else {
-        throw InputError(path + ": " + key +
-                         ": unknown key (accepted: config, parameters, "
-                         "plan_args)");
+        throw InputError(
+            path + ": " + key + ": unknown key" +
+            DidYouMean(key, {"config", "parameters", "plan_args"}) +
+            " (accepted: config, parameters, plan_args)");
       }
     }
   } catch (const YAML::Exception& e) {

@@ -106,6 +106,43 @@ TEST(CoverwalkCli, UsageErrorsExitWith2) {
   }
 }
 
+TEST(CoverwalkCli, UnknownOrMissingCommandIsNamedAndTheVerbsListed) {
+  const RunResult bogus = Coverwalk("bogus");
+  EXPECT_EQ(bogus.exit_code, 2) << Describe(bogus);
+  EXPECT_TRUE(bogus.err.starts_with("error: unknown command 'bogus' (commands: "
+                                    "mesh-info, build-graph, solve, verify, "))
+      << Describe(bogus);
+  for (const char* verb : {"plan", "sweep", "table", "plot", "help"}) {
+    EXPECT_TRUE(Contains(bogus.err, verb)) << verb << "\n" << Describe(bogus);
+  }
+  const RunResult typo = Coverwalk("verfy x.yaml");
+  EXPECT_EQ(typo.exit_code, 2) << Describe(typo);
+  EXPECT_TRUE(typo.err.starts_with(
+      "error: unknown command 'verfy'; did you mean 'verify'? (commands: "))
+      << Describe(typo);
+  const RunResult none = Coverwalk("");
+  EXPECT_EQ(none.exit_code, 2) << Describe(none);
+  EXPECT_TRUE(none.err.starts_with("error: a command is required (commands: "
+                                   "mesh-info, "))
+      << Describe(none);
+  EXPECT_FALSE(Contains(bogus.err + typo.err + none.err, "subcommand"));
+}
+
+TEST(CoverwalkCli, HelpWordPrintsTheHelpOfTheProgramOrOfAVerb) {
+  const RunResult help = Coverwalk("help");
+  EXPECT_EQ(help.exit_code, 0) << Describe(help);
+  EXPECT_EQ(help.out, Coverwalk("--help").out);
+  EXPECT_TRUE(Contains(help.out, "mesh-info")) << Describe(help);
+  const RunResult plan = Coverwalk("help plan");
+  EXPECT_EQ(plan.exit_code, 0) << Describe(plan);
+  EXPECT_EQ(plan.out, Coverwalk("plan --help").out);
+  EXPECT_TRUE(Contains(plan.out, "--mode")) << Describe(plan);
+  const RunResult unknown = Coverwalk("help bogus");
+  EXPECT_EQ(unknown.exit_code, 2) << Describe(unknown);
+  EXPECT_TRUE(unknown.err.starts_with("error: unknown command 'bogus'"))
+      << Describe(unknown);
+}
+
 TEST(CoverwalkCli, MeshInfoOnThePaperSphereCounts482NodesAnd960Triangles) {
   const RunResult run = Coverwalk(
       "mesh-info " + SourcePath("configs/sphere.yaml") + " --spacing 0");

@@ -61,6 +61,17 @@ TEST(ClosestMatch, SuggestsPlausibleMisspellingsOnly) {
   EXPECT_EQ(ClosestMatch("rotate", keys), "rotate_deg");  // a prefix
   EXPECT_EQ(ClosestMatch("planner", keys), std::nullopt);
   EXPECT_EQ(ClosestMatch("x", keys), std::nullopt);
+  // One-letter keys: a doubled letter is a misspelling, another letter not.
+  const std::vector<std::string> planner = {"k", "missing_view_fraction"};
+  EXPECT_EQ(ClosestMatch("kk", planner), "k");
+  EXPECT_EQ(ClosestMatch("x", planner), std::nullopt);
+  EXPECT_EQ(ClosestMatch("ab", planner), std::nullopt);
+}
+
+TEST(DidYouMean, IsTheSuggestionClauseOrNothing) {
+  const std::vector<std::string> keys = {"config", "parameters", "plan_args"};
+  EXPECT_EQ(DidYouMean("paramters", keys), "; did you mean 'parameters'?");
+  EXPECT_EQ(DidYouMean("zzz", keys), "");
 }
 
 TEST(Range, DescribesItselfAsAnInequality) {

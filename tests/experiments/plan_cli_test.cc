@@ -367,6 +367,19 @@ TEST(PlanCli, UnknownOverrideKeyExitsTwo) {
   EXPECT_FALSE(fs::exists(dir / "summary.json"));
 }
 
+TEST(PlanCli, MisspeltOverrideKeyGetsADidYouMean) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "kk";
+  const RunResult run =
+      Plan(SourcePath("configs/cubes.yaml"), dir, "--set planner.kk=5");
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err,
+                       "planner.kk: unknown key; did you mean 'k'? (accepted: "))
+      << run.err;
+  EXPECT_TRUE(Contains(run.err, "[from override 'planner.kk=5']")) << run.err;
+  EXPECT_FALSE(fs::exists(dir));
+}
+
 TEST(PlanCli, OverrideOnABareMeshExitsTwo) {
   TempDir tmp;
   const fs::path dir = tmp.path() / "mesh_set";

@@ -514,6 +514,9 @@ TEST(Sweep, BadSweepFilesAreRejectedNamingTheKey) {
   EXPECT_TRUE(Contains(error("parameters: {seed: [1]}\n"), "config: missing"));
   EXPECT_TRUE(Contains(error("config: " + config + "\nparams: {}\n"),
                        "params: unknown key"));
+  EXPECT_TRUE(Contains(error("config: " + config + "\nparamters: {}\n"),
+                       "paramters: unknown key; did you mean 'parameters'? "
+                       "(accepted: config, parameters, plan_args)"));
   EXPECT_TRUE(Contains(error("config: " + config + "\nparameters: {k: 3}\n"),
                        "parameters.k: expected a non-empty list"));
   EXPECT_TRUE(
