@@ -56,7 +56,7 @@ std::string FormatRoadmapSummary(int32_t structure_nodes,
 }
 
 int RunBuildGraph(const BuildGraphArgs& args, std::ostream& out) {
-  ExperimentConfig config = LoadExperimentConfig(args.config, args.overrides);
+  ExperimentConfig config = LoadExperimentInput(args.config, args.overrides);
   if (args.seed) {
     config.seed = *args.seed;
     config.planner.seed = *args.seed;
@@ -91,7 +91,9 @@ void RegisterBuildGraphCommand(CLI::App& app, CommandAction* action) {
       "build-graph",
       "Grow the roadmap of a config to full coverage (Algorithms 1-4) and "
       "save it as a coverage graph");
-  sub->add_option("config", args->config, "Experiment config (.yaml)")
+  sub->add_option("config", args->config,
+                  "Experiment config (.yaml, .yml) or mesh file (one "
+                  "inspected part, every default)")
       ->required();
   sub->add_option("-o,--out", args->out, "Graph file to write (.cwg)")
       ->required();

@@ -1,10 +1,10 @@
-// `coverwalk build-graph <config.yaml> --out graph.cwg [--seed N]
-//  [--threads N] [--set key=value ...] [--quiet]`: builds the scene and the
-// structure of a config, grows the roadmap to full coverage
-// (core/roadmap_builder.h), saves the CoverageGraph and prints a summary in
-// the shape of Table I of the paper. Progress lines go to stderr unless
-// --quiet. The graph is written only after the build ends (atomically), so
-// an interrupted run leaves no file that looks whole.
+// `coverwalk build-graph <config.yaml | mesh file> --out graph.cwg
+//  [--seed N] [--threads N] [--set key=value ...] [--quiet]`: builds the
+// scene and the structure of a config (LoadExperimentInput), grows the
+// roadmap to full coverage (core/roadmap_builder.h), saves the CoverageGraph
+// and prints a summary in the shape of Table I of the paper. Progress lines
+// go to stderr unless --quiet. The graph is written only after the build
+// ends (atomically), so an interrupted run leaves no file that looks whole.
 #pragma once
 
 #include <cstdint>
@@ -23,7 +23,7 @@ class App;
 namespace coverwalk {
 
 struct BuildGraphArgs {
-  std::string config;
+  std::string config;                   // config (.yaml, .yml) or mesh file
   std::string out;                      // graph file to write
   std::optional<uint64_t> seed;         // replaces the config's seed
   int threads = 0;                      // 0 = all cores

@@ -1,9 +1,14 @@
 #include "experiments/experiment_config.h"
 
 #include <array>
+#include <cctype>
+#include <cmath>
+#include <limits>
 #include <filesystem>
 #include <set>
 #include <utility>
+
+#include <yaml-cpp/yaml.h>
 
 #include "core/errors.h"
 #include "core/inspection_problem.h"
@@ -419,16 +424,12 @@ Eigen::Isometry3d PartTransform(const Vec3& translate, const Vec3& rotate_deg) {
   return transform;
 }
 
-ExperimentConfig LoadExperimentConfig(
-    const std::string& path, const std::vector<std::string>& overrides) {
-  ConfigDocument document = ConfigDocument::LoadFile(path);
-  document.ApplyOverrides(overrides);
+namespace {
 
+// The config in `document`; relative mesh paths resolve against `base_dir`.
+ExperimentConfig ReadExperimentConfig(const ConfigDocument& document,
+                                      const std::filesystem::path& base_dir) {
   ExperimentConfig config;
-  config.source_path = path;
-  const std::filesystem::path base_dir =
-      std::filesystem::path(path).parent_path();
-
   ConfigMap root = document.Root();
   // Unknown sections first: a misspelt section name is the likelier mistake.
   for (std::string_view section :
@@ -450,6 +451,18 @@ ExperimentConfig LoadExperimentConfig(
   return config;
 }
 
+}  // namespace
+
+ExperimentConfig LoadExperimentConfig(
+    const std::string& path, const std::vector<std::string>& overrides) {
+  ConfigDocument document = ConfigDocument::LoadFile(path);
+  document.ApplyOverrides(overrides);
+  ExperimentConfig config = ReadExperimentConfig(
+      document, std::filesystem::path(path).parent_path());
+  config.source_path = path;
+  return config;
+}
+
 PostmanSolverOptions SolverOptionsFromOverrides(
     const std::vector<std::string>& overrides) {
   ConfigDocument document = ConfigDocument::Parse("{}", "--set");
@@ -462,14 +475,261 @@ PostmanSolverOptions SolverOptionsFromOverrides(
   return solver;
 }
 
-ExperimentConfig MeshFileExperimentConfig(const std::string& mesh_path) {
-  ExperimentConfig config;
-  PartConfig part;
-  part.mesh = mesh_path;
-  part.mesh_path = mesh_path;
-  part.name = DefaultPartName(part);
-  config.parts.push_back(std::move(part));
+bool IsConfigPath(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& ch : ext) {
+    ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+  }
+  return ext == ".yaml" || ext == ".yml";
+}
+
+ExperimentConfig LoadExperimentInput(
+    const std::string& path, const std::vector<std::string>& overrides) {
+  if (IsConfigPath(path)) return LoadExperimentConfig(path, overrides);
+  YAML::Emitter yaml;
+  yaml << YAML::BeginMap << YAML::Key << "structure" << YAML::Value
+       << YAML::BeginMap << YAML::Key << "parts" << YAML::Value
+       << YAML::BeginSeq << YAML::BeginMap << YAML::Key << "mesh"
+       << YAML::Value << YAML::DoubleQuoted << path << YAML::EndMap
+       << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
+  ConfigDocument document = ConfigDocument::Parse(yaml.c_str(), path);
+  document.ApplyOverrides(overrides);
+  ExperimentConfig config =
+      ReadExperimentConfig(document, std::filesystem::path());
+  for (PartConfig& part : config.parts) part.key_path.clear();
   return config;
+}
+
+// ---------------------------------------------------------------------------
+// Writing a config.
+
+namespace {
+
+// A YAML double-quoted scalar (JSON-style escapes, which YAML accepts).
+std::string YamlQuote(const std::string& text) {
+  std::string out = "\"";
+  for (const char c : text) {
+    const unsigned char u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      static const char kHex[] = "0123456789abcdef";
+      out += "\\x";
+      out += kHex[u >> 4];
+      out += kHex[u & 0xf];
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+std::string Bool(bool b) { return b ? "true" : "false"; }
+
+std::string List(const Vec3& v) {
+  std::string out = "[";  // appended, not "[" + ...: GCC 12's -Wrestrict
+  out += FormatNumber(v.x());
+  out += ", ";
+  out += FormatNumber(v.y());
+  out += ", ";
+  out += FormatNumber(v.z());
+  return out + "]";
+}
+
+std::string MinMax(const Aabb& box) {
+  return "{min: " + List(box.min) + ", max: " + List(box.max) + "}";
+}
+
+// The degrees that `to_rad` turns into exactly `rad`: among the doubles
+// within 64 ulps of the plain conversion, the one with the shortest text
+// (a value read from "37.5" comes back as "37.5"), nearest first on ties.
+template <typename ToRad>
+std::string ExactDegrees(double rad, ToRad to_rad) {
+  const double guess = RadToDeg(rad);
+  std::string best = FormatNumber(guess);
+  bool found = to_rad(guess) == rad;
+  double down = guess;
+  double up = guess;
+  for (int i = 0; i < 64; ++i) {
+    down = std::nextafter(down, -std::numeric_limits<double>::infinity());
+    up = std::nextafter(up, std::numeric_limits<double>::infinity());
+    for (const double d : {down, up}) {
+      if (to_rad(d) != rad) continue;
+      std::string text = FormatNumber(d);
+      if (!found || text.size() < best.size()) best = std::move(text);
+      found = true;
+    }
+  }
+  return best;
+}
+
+// "key: value" lines at an indent.
+class YamlLines {
+ public:
+  explicit YamlLines(std::string* out) : out_(out) {}
+  void Line(int indent, const std::string& text) {
+    *out_ += std::string(static_cast<size_t>(indent), ' ') + text + "\n";
+  }
+  void Key(int indent, const std::string& key, const std::string& value) {
+    Line(indent, key + ": " + value);
+  }
+
+ private:
+  std::string* out_;
+};
+
+void WritePart(const PartConfig& part, YamlLines* y) {
+  y->Line(4, "- name: " + YamlQuote(part.name));
+  const int i = 6;
+  y->Key(i, "role", PartRoleName(part.role));
+  if (part.procedural) {
+    y->Key(i, "procedural", ProceduralKindName(*part.procedural));
+    switch (*part.procedural) {
+      case ProceduralKind::kSphere:
+        y->Key(i, "radius", FormatNumber(part.sphere.radius));
+        y->Key(i, "segments", std::to_string(part.sphere.segments));
+        y->Key(i, "rings", std::to_string(part.sphere.rings));
+        y->Key(i, "center", List(part.sphere.center));
+        break;
+      case ProceduralKind::kCubes:
+        y->Key(i, "count", std::to_string(part.cubes.count));
+        y->Key(i, "edge", FormatNumber(part.cubes.edge));
+        y->Key(i, "region", MinMax(part.cubes.region));
+        y->Key(i, "min_gap", FormatNumber(part.cubes.min_gap));
+        if (part.cubes_seed) {  // else the run's seed places them
+          y->Key(i, "seed", std::to_string(*part.cubes_seed));
+        }
+        y->Key(i, "max_tries", std::to_string(part.cubes.max_tries));
+        break;
+      case ProceduralKind::kTubes:
+        y->Key(i, "tubes", std::to_string(part.tubes.tubes));
+        y->Key(i, "size", FormatNumber(part.tubes.size));
+        y->Key(i, "tube_radius", FormatNumber(part.tubes.tube_radius));
+        y->Key(i, "around", std::to_string(part.tubes.around));
+        y->Key(i, "along", std::to_string(part.tubes.along));
+        y->Key(i, "waves", std::to_string(part.tubes.waves));
+        break;
+    }
+  } else {
+    y->Key(i, "mesh", YamlQuote(part.mesh_path));
+  }
+  y->Key(i, "scale", FormatNumber(part.load.scale));
+  y->Key(i, "translate", List(part.translate));
+  y->Key(i, "rotate_deg", List(part.rotate_deg));
+  if (part.procedural) return;
+  if (part.load.crop_box) y->Key(i, "crop", MinMax(*part.load.crop_box));
+  if (!part.load.submeshes.empty()) {
+    std::string names;
+    for (const std::string& name : part.load.submeshes) {
+      names += (names.empty() ? "" : ", ") + YamlQuote(name);
+    }
+    y->Key(i, "submeshes", "[" + names + "]");
+  }
+  const MeshCleaningOptions& c = part.load.cleaning;
+  y->Key(i, "weld_tolerance", FormatNumber(c.weld_tolerance));
+  y->Key(i, "min_triangle_area", FormatNumber(c.min_triangle_area));
+  y->Key(i, "cancel_opposite_pairs", Bool(c.cancel_opposite_pairs));
+}
+
+}  // namespace
+
+std::string ExperimentConfigYaml(const ExperimentConfig& config,
+                                 const std::string& comment) {
+  std::string out;
+  YamlLines y(&out);
+  if (!comment.empty()) {
+    size_t begin = 0;
+    while (begin <= comment.size()) {
+      size_t end = comment.find('\n', begin);
+      if (end == std::string::npos) end = comment.size();
+      const std::string line = comment.substr(begin, end - begin);
+      y.Line(0, line.empty() ? "#" : "# " + line);
+      begin = end + 1;
+    }
+  }
+  y.Key(0, "seed", std::to_string(config.seed));
+
+  y.Line(0, "structure:");
+  y.Key(2, "spacing", FormatNumber(config.structure.spacing));
+  y.Line(2, "parts:");
+  for (const PartConfig& part : config.parts) WritePart(part, &y);
+
+  y.Line(0, "vehicle:");
+  y.Key(2, "radius", FormatNumber(config.vehicle.radius));
+
+  const SonarOptions& sonar = config.sonar;
+  y.Line(0, "sonar:");
+  y.Key(2, "field_of_view_deg", FormatNumber(sonar.field_of_view_deg));
+  y.Key(2, "min_range", FormatNumber(sonar.min_range));
+  y.Key(2, "max_range", FormatNumber(sonar.max_range));
+  y.Key(2, "beam_thickness", FormatNumber(sonar.beam_thickness));
+  y.Key(2, "thickness_samples", std::to_string(sonar.thickness_samples));
+  y.Key(2, "limit_incidence", Bool(sonar.limit_incidence));
+  y.Key(2, "max_incidence_deg", FormatNumber(sonar.max_incidence_deg));
+
+  if (config.cspace) {
+    const CspaceBox& c = *config.cspace;
+    y.Line(0, "cspace:");
+    y.Key(2, "min", List(c.box.min));
+    y.Key(2, "max", List(c.box.max));
+    y.Key(2, "min_pitch_deg", ExactDegrees(c.min_pitch, PitchFromDeg));
+    y.Key(2, "max_pitch_deg", ExactDegrees(c.max_pitch, PitchFromDeg));
+  }
+  if (config.start) {
+    y.Line(0, "start:");
+    y.Key(2, "position", List(config.start->position));
+    y.Key(2, "pitch_deg", ExactDegrees(config.start->pitch, PitchFromDeg));
+  }
+
+  const RoadmapOptions& p = config.planner;
+  y.Line(0, "planner:");
+  y.Key(2, "k", std::to_string(p.k));
+  y.Key(2, "missing_view_fraction", FormatNumber(p.missing_view_fraction));
+  y.Key(2, "pitch_weight", FormatNumber(p.pitch_weight));
+  y.Key(2, "max_samples", std::to_string(p.max_samples));
+  y.Key(2, "stall_samples", std::to_string(p.stall_samples));
+  y.Key(2, "require_new_coverage", Bool(p.require_new_coverage));
+  y.Key(2, "connector_distance", FormatNumber(p.connector_distance));
+  y.Key(2, "view_tries", std::to_string(p.view_tries));
+  y.Key(2, "view_edge_length", FormatNumber(p.view_edge_length));
+  y.Key(2, "time_limit", FormatNumber(p.time_limit));
+  y.Key(2, "max_batch", std::to_string(p.max_batch));
+  y.Key(2, "vertical_yaw_deg",
+        ExactDegrees(p.vertical_yaw, [](double d) { return DegToRad(d); }));
+  const ViewSearchOptions& v = p.view_search;
+  y.Line(2, "view_search:");
+  y.Key(4, "preferred_range", FormatNumber(v.preferred_range));
+  y.Key(4, "view_from_front", Bool(v.view_from_front));
+  y.Key(4, "max_front_angle_deg", FormatNumber(v.max_front_angle_deg));
+  y.Key(4, "front_weight", FormatNumber(v.front_weight));
+  y.Key(4, "max_iterations", std::to_string(v.max_iterations));
+
+  const PostmanSolverOptions& s = config.solver;
+  y.Line(0, "solver:");
+  y.Key(2, "lp", LpBackendKindName(s.lp));
+  y.Key(2, "time_limit", FormatNumber(s.search.time_limit_seconds));
+  y.Key(2, "relative_gap", FormatNumber(s.search.relative_gap));
+  if (s.search.node_limit != BranchAndCutOptions().node_limit) {
+    y.Key(2, "node_limit", std::to_string(s.search.node_limit));
+  }
+  y.Key(2, "presolve_rows", Bool(s.presolve_rows));
+  y.Key(2, "use_approximate_incumbent", Bool(s.use_approximate_incumbent));
+  y.Key(2, "max_cut_rounds_root",
+        std::to_string(s.search.max_cut_rounds_root));
+  y.Key(2, "max_cut_rounds_node",
+        std::to_string(s.search.max_cut_rounds_node));
+  y.Key(2, "strong_branching_candidates",
+        std::to_string(s.search.strong_branching_candidates));
+  y.Key(2, "restricted_search_runs",
+        std::to_string(s.restricted_search.max_runs));
+  y.Key(2, "usage_cuts", Bool(s.connectivity.usage_cuts));
+  y.Key(2, "group_cutset_cuts", Bool(s.connectivity.group_cutset_cuts));
+  y.Key(2, "parity_cuts", Bool(s.parity_cuts));
+  y.Key(2, "cgl_cuts", Bool(s.cgl_cuts));
+  y.Key(2, "ip1_stage_fraction", FormatNumber(s.ip1_stage_fraction));
+  y.Key(2, "log", Bool(s.search.verbosity > 0));
+  return out;
 }
 
 }  // namespace coverwalk

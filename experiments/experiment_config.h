@@ -199,9 +199,36 @@ ExperimentConfig LoadExperimentConfig(
 PostmanSolverOptions SolverOptionsFromOverrides(
     const std::vector<std::string>& overrides);
 
-// One inspected part loaded from `mesh_path` with every default (name = the
-// file stem). The file itself is read later, by BuildScene.
-ExperimentConfig MeshFileExperimentConfig(const std::string& mesh_path);
+// True for a path ending in .yaml or .yml (any case).
+bool IsConfigPath(const std::string& path);
+
+// What every verb taking "<config.yaml | mesh file>" loads (plan,
+// build-graph, verify, mesh-info, sweep's config): a config (IsConfigPath)
+// as LoadExperimentConfig reads it, or any other file as a mesh, read as the
+// config
+//   structure: {parts: [{mesh: <path>}]}
+// (one inspected part named after the file stem, every default) by the same
+// reader, so that `overrides` go through the same checks (messages start
+// with the mesh path). The mesh path resolves against the working folder;
+// the file itself is read later, by BuildScene. For a mesh, source_path and
+// the part's key_path are empty: the config is made in code, and BuildScene's
+// messages name the mesh file alone.
+ExperimentConfig LoadExperimentInput(
+    const std::string& path, const std::vector<std::string>& overrides = {});
+
+// `config` as a YAML config that LoadExperimentConfig reads back to the same
+// ExperimentConfig (`plan` writes it as DIR/config.yaml): every key of the
+// schema above with its value, defaults included; cspace, start and a cubes
+// part's seed only when set (an unset cubes seed stays the run's seed); part
+// names as resolved; mesh paths absolute (mesh_path); numbers in
+// their shortest exact form; angles in degrees chosen so that they convert
+// back to the same radians bit for bit. Not carried, so different after the
+// round trip: source_path, each part's `mesh` as written (it becomes the
+// absolute mesh_path) and key_path; fields outside the schema keep their
+// defaults (planner threads, progress, ...: settings of the run, not of the
+// experiment). `comment` (may be empty) comes first, each line as "# line".
+std::string ExperimentConfigYaml(const ExperimentConfig& config,
+                                 const std::string& comment = "");
 
 // The options a cubes part is built with: `part.cubes` with the part's own
 // seed (cubes_seed) or, when it gives none, the run's (config.seed, which

@@ -114,14 +114,6 @@ void FormatPart(std::ostream& out, size_t index,
 
 }  // namespace
 
-bool IsConfigPath(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  for (char& ch : ext) {
-    ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-  }
-  return ext == ".yaml" || ext == ".yml";
-}
-
 std::string FormatMeshInfo(const ExperimentConfig& config,
                            const BuiltScene& built, bool quiet) {
   std::ostringstream out;
@@ -163,9 +155,7 @@ std::string FormatMeshInfo(const ExperimentConfig& config,
 
 int RunMeshInfo(const MeshInfoArgs& args, std::ostream& out,
                 std::ostream& err) {
-  ExperimentConfig config = IsConfigPath(args.input)
-                                ? LoadExperimentConfig(args.input)
-                                : MeshFileExperimentConfig(args.input);
+  ExperimentConfig config = LoadExperimentInput(args.input);
   if (args.spacing) {
     const double spacing = *args.spacing;
     if (!std::isfinite(spacing) || spacing < 0.0) {

@@ -35,9 +35,6 @@ void RegisterMeshInfoCommand(CLI::App& app, CommandAction* action);
 // bad input. Returns the exit code.
 int RunMeshInfo(const MeshInfoArgs& args, std::ostream& out, std::ostream& err);
 
-// True for a path ending in .yaml or .yml (any case).
-bool IsConfigPath(const std::string& path);
-
 // The report printed by mesh-info.
 std::string FormatMeshInfo(const ExperimentConfig& config,
                            const BuiltScene& built, bool quiet);

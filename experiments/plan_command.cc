@@ -22,6 +22,7 @@
 #include "core/inspection_problem.h"
 #include "core/roadmap_builder.h"
 #include "experiments/build_graph_command.h"
+#include "experiments/config_reader.h"
 #include "experiments/experiment_config.h"
 #include "experiments/mesh_info_command.h"
 #include "experiments/plot_command.h"
@@ -133,6 +134,31 @@ std::string DrawFigures(const std::string& dir, const std::string& summary) {
 
 double NullIfNegative(double s) { return s < 0.0 ? std::nan("") : s; }
 
+// DIR/config.yaml: `experiment` (the input with --set and --seed applied)
+// with every value resolved, so that `verify DIR` and a rerun load the same
+// ExperimentConfig; a comment says where it came from and, when the config
+// gives no start, the q0 plan found.
+std::string PlanConfigYaml(const PlanArgs& args,
+                           const ExperimentConfig& experiment,
+                           const Configuration& q0) {
+  std::string command = "coverwalk plan " + args.input;
+  for (const std::string& o : args.overrides) command += " --set " + o;
+  if (args.seed) command += " --seed " + std::to_string(*args.seed);
+  std::string comment =
+      "The experiment of\n  " + command +
+      "\nwith every value resolved (defaults included, mesh paths "
+      "absolute).\n`coverwalk verify` on this folder reads it; `coverwalk "
+      "plan` on it runs\nthe same experiment.";
+  if (!experiment.start) {
+    const Vec3& p = q0.position;
+    comment += "\nThe config gives no start; plan found\n  start: {position: [" +
+               FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ", " +
+               FormatNumber(p.z()) + "], pitch_deg: " +
+               FormatNumber(RadToDeg(q0.pitch)) + "}";
+  }
+  return ExperimentConfigYaml(experiment, comment);
+}
+
 struct ModeRun {
   PostmanSolution solution;
   std::optional<WalkVerifyResult> verification;  // when there is a walk
@@ -208,23 +234,15 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
                      "cores)");
   }
   if (args.out.empty()) throw InputError("--out: an output folder is needed");
-  const bool is_config = IsConfigPath(args.input);
-  if (!is_config && !args.overrides.empty()) {
-    throw InputError("--set " + args.overrides.front() + ": " + args.input +
-                     " is a mesh file, and --set needs a config file (.yaml); "
-                     "write a config with the mesh as its part to change a "
-                     "key");
-  }
 
   // Config, scene, structure, start: all input errors surface here, before
   // DIR exists.
-  ExperimentConfig config =
-      is_config ? LoadExperimentConfig(args.input, args.overrides)
-                : MeshFileExperimentConfig(args.input);
+  ExperimentConfig config = LoadExperimentInput(args.input, args.overrides);
   if (args.seed) {
     config.seed = *args.seed;
     config.planner.seed = *args.seed;
   }
+  const ExperimentConfig experiment = config;  // DIR/config.yaml
   config.planner.threads = args.threads;
   config.planner.progress = !args.quiet;
   config.solver.search.verbosity =
@@ -318,6 +336,7 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   const std::string& dir = args.out;
   folder.Record("graph.cwg");
   SaveCoverageGraph(graph, folder.Path("graph.cwg"));
+  folder.Write("config.yaml", PlanConfigYaml(args, experiment, q0));
   std::vector<LabelledWalk> walks;
   for (const std::optional<ModeRun>* run : {&approx, &exact}) {
     if (!*run || !(*run)->solution.has_walk()) continue;

@@ -2,7 +2,8 @@
 //  [--seed N] [--threads N] [--mode both|exact|approx] [--no-figures]
 //  [--quiet]`: the whole experiment of one config, end to end:
 //
-//   config -> scene + structure (BuildScene, InspectionProblem)
+//   config or mesh file (LoadExperimentInput, with --set and --seed)
+//          -> scene + structure (BuildScene, InspectionProblem)
 //          -> start q0 (config start: or InspectionProblem::DefaultStart)
 //          -> roadmap (RoadmapBuilder with config.planner)
 //          -> approximate and/or exact postman walk on that one graph
@@ -50,7 +51,7 @@ namespace coverwalk {
 struct PlanArgs {
   std::string input;                   // config (.yaml, .yml) or mesh file
   std::string out;                     // output directory
-  std::vector<std::string> overrides;  // --set key=value (configs only)
+  std::vector<std::string> overrides;  // --set key=value (LoadExperimentInput)
   std::optional<uint64_t> seed;        // replaces the config's seed
   int threads = 0;                     // 0 = all cores (results do not
                                        // depend on it, only times)
@@ -72,6 +73,10 @@ void RegisterPlanCommand(CLI::App& app, CommandAction* action);
 //                        the run wrote (relative paths, figures included,
 //                        summary.json last);
 //   graph.cwg           SaveCoverageGraph;
+//   config.yaml         the experiment run (input, --set and --seed applied)
+//                       as ExperimentConfigYaml writes it: every value
+//                       resolved, mesh paths absolute; loading it gives the
+//                       same ExperimentConfig (`verify DIR` reads it);
 //   walk.csv            the exact walk (the approximate one when exact has
 //                       none), walk_approx.csv, walk_exact.csv (WalkCsv);
 //   walk_arcs.csv, coverage.csv, structure_nodes.csv, roadmap_nodes.csv,

@@ -652,7 +652,7 @@ void ValidateSweepCells(const SweepSpec& spec,
       overrides.push_back(key + "=" + value);
     }
     try {
-      (void)LoadExperimentConfig(spec.config_path, overrides);
+      (void)LoadExperimentInput(spec.config_path, overrides);
     } catch (const InputError& e) {
       throw InputError(spec.path + ": cell " + c.id + " (" + CellOverrides(c) +
                        "): " + e.what());

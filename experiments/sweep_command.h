@@ -23,7 +23,7 @@
 // attempt starts with a line "# coverwalk sweep: attempt ...").
 //
 // Before anything runs, every cell's overrides are checked by loading the
-// config with them (LoadExperimentConfig): an unknown key or a bad value is
+// config with them (LoadExperimentInput): an unknown key or a bad value is
 // exit 2 naming the cell and the key, and nothing runs.
 //
 // State lives in files only, so a sweep can be killed and rerun at any time:

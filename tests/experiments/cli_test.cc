@@ -5,12 +5,14 @@
 #include <unistd.h>
 
 #include <atomic>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/experiments/cli_support.h"
 #include "tests/test_support.h"
@@ -141,6 +143,71 @@ TEST(CoverwalkCli, HelpWordPrintsTheHelpOfTheProgramOrOfAVerb) {
   EXPECT_EQ(unknown.exit_code, 2) << Describe(unknown);
   EXPECT_TRUE(unknown.err.starts_with("error: unknown command 'bogus'"))
       << Describe(unknown);
+}
+
+// tests/data/cube_ascii.stl as a binary STL: an 80-byte header (not
+// starting with "solid"), the triangle count, then per triangle the normal
+// and three corners as little-endian floats and a 2-byte attribute.
+std::string BinaryStlCube() {
+  std::istringstream ascii(ReadAll(std::string(COVERWALK_SOURCE_DIR) +
+                                   "/tests/data/cube_ascii.stl"));
+  std::vector<float> corners;
+  std::string word;
+  while (ascii >> word) {
+    if (word != "vertex") continue;
+    for (int i = 0; i < 3; ++i) {
+      float v = 0;
+      ascii >> v;
+      corners.push_back(v);
+    }
+  }
+  std::string out(80, ' ');
+  out.replace(0, 11, "binary cube");
+  const uint32_t triangles = static_cast<uint32_t>(corners.size() / 9);
+  out.append(reinterpret_cast<const char*>(&triangles), 4);
+  for (uint32_t t = 0; t < triangles; ++t) {
+    const float normal[3] = {0, 0, 0};
+    out.append(reinterpret_cast<const char*>(normal), 12);
+    out.append(reinterpret_cast<const char*>(&corners[9 * t]), 36);
+    out.append(2, '\0');
+  }
+  return out;
+}
+
+TEST(CoverwalkCli, BuildGraphSolveAndVerifyTakeBareMeshFiles) {
+  TempDir dir;
+  const std::string binary = dir.Write("cube_binary.stl", BinaryStlCube());
+  for (const std::string& mesh :
+       {std::string(COVERWALK_SOURCE_DIR) + "/tests/data/cube.off", binary}) {
+    SCOPED_TRACE(mesh);
+    const std::string graph = dir.File(fs::path(mesh).stem().string() + ".cwg");
+    const std::string out = dir.File(fs::path(mesh).stem().string());
+    const std::string set = " --set structure.spacing=0.4";  // default 0.5
+    const RunResult build =
+        Coverwalk("build-graph " + ShellQuote(mesh) + " --out " +
+                  ShellQuote(graph) + " --quiet" + set);
+    ASSERT_EQ(build.exit_code, 0) << Describe(build);
+    EXPECT_TRUE(Contains(build.out, "roadmap (complete)")) << Describe(build);
+    const RunResult solve = Coverwalk("solve " + ShellQuote(graph) + " --out " +
+                                      ShellQuote(out) + " --mode exact --quiet");
+    ASSERT_EQ(solve.exit_code, 0) << Describe(solve);
+    const RunResult verify =
+        Coverwalk("verify " + ShellQuote(mesh) + " --graph " +
+                  ShellQuote(graph) + " --walk " +
+                  ShellQuote(out + "/walk_exact.csv") + " --quiet" + set);
+    EXPECT_EQ(verify.exit_code, 0) << Describe(verify);
+    EXPECT_TRUE(verify.out.starts_with("verify: verified,")) << Describe(verify);
+    // Without the override the structure differs: the graph is not its.
+    const RunResult other =
+        Coverwalk("verify " + ShellQuote(mesh) + " --graph " +
+                  ShellQuote(graph) + " --walk " +
+                  ShellQuote(out + "/walk_exact.csv") + " --quiet");
+    EXPECT_EQ(other.exit_code, 2) << Describe(other);
+    EXPECT_TRUE(Contains(other.err, "num_targets")) << Describe(other);
+  }
+  const RunResult info = Coverwalk("mesh-info " + ShellQuote(binary));
+  EXPECT_EQ(info.exit_code, 0) << Describe(info);
+  EXPECT_TRUE(Contains(info.out, "part 0: cube_binary\n")) << Describe(info);
 }
 
 TEST(CoverwalkCli, MeshInfoOnThePaperSphereCounts482NodesAnd960Triangles) {

@@ -12,6 +12,7 @@
 
 #include "core/errors.h"
 #include "core/inspection_problem.h"
+#include "experiments/config_reader.h"
 #include "experiments/scene_builder.h"
 #include "tests/test_support.h"
 
@@ -497,13 +498,295 @@ TEST(ExperimentConfig, RepositoryConfigsLoad) {
   }
 }
 
-TEST(MeshFileExperimentConfig, IsOneInspectedPartWithDefaults) {
-  const ExperimentConfig config = MeshFileExperimentConfig("meshes/hull.stl");
+TEST(LoadExperimentInput, MeshFileIsOneInspectedPartWithDefaults) {
+  const ExperimentConfig config = LoadExperimentInput("meshes/hull.stl");
   ASSERT_EQ(config.parts.size(), 1u);
   EXPECT_EQ(config.parts[0].name, "hull");
   EXPECT_EQ(config.parts[0].role, PartRole::kInspect);
-  EXPECT_EQ(config.parts[0].mesh_path, "meshes/hull.stl");
+  EXPECT_EQ(config.parts[0].mesh, "meshes/hull.stl");
+  EXPECT_EQ(config.parts[0].mesh_path,
+            fs::absolute("meshes/hull.stl").lexically_normal().string());
+  EXPECT_TRUE(config.parts[0].key_path.empty());
+  EXPECT_TRUE(config.source_path.empty());
   EXPECT_EQ(config.structure.spacing, StructureOptions().spacing);
+  EXPECT_EQ(config.planner.k, RoadmapOptions().k);
+}
+
+TEST(LoadExperimentInput, MeshFileTakesOverridesThroughTheConfigReader) {
+  const ExperimentConfig config = LoadExperimentInput(
+      "hull.obj", {"structure.spacing=1.5", "planner.k=7", "seed=4",
+                   "structure.parts[0].scale=0.001"});
+  EXPECT_EQ(config.structure.spacing, 1.5);
+  EXPECT_EQ(config.planner.k, 7);
+  EXPECT_EQ(config.seed, 4u);
+  EXPECT_EQ(config.planner.seed, 4u);
+  EXPECT_EQ(config.parts.at(0).load.scale, 0.001);
+  EXPECT_EQ(ErrorOf([] { LoadExperimentInput("hull.obj", {"planner.kk=5"}); }),
+            "hull.obj: planner.kk: unknown key; did you mean 'k'? (accepted: "
+            "k, missing_view_fraction, pitch_weight, max_samples, "
+            "stall_samples, require_new_coverage, connector_distance, "
+            "view_tries, view_edge_length, time_limit, max_batch, "
+            "vertical_yaw_deg, view_search) [from override 'planner.kk=5']");
+  // A mesh path that YAML would read as something else is still a path.
+  const ExperimentConfig odd = LoadExperimentInput("a: \"b\" #c.stl");
+  EXPECT_EQ(odd.parts.at(0).mesh, "a: \"b\" #c.stl");
+}
+
+TEST(LoadExperimentInput, YamlFileIsReadAsAConfig) {
+  TempDir dir;
+  const std::string path =
+      dir.Write("c.YML", std::string(kMinimal) + "planner: {k: 3}\n");
+  const ExperimentConfig config = LoadExperimentInput(path, {"seed=9"});
+  EXPECT_EQ(config.source_path, path);
+  EXPECT_EQ(config.planner.k, 3);
+  EXPECT_EQ(config.seed, 9u);
+  EXPECT_TRUE(IsConfigPath("x.yaml"));
+  EXPECT_TRUE(IsConfigPath("x.Yml"));
+  EXPECT_FALSE(IsConfigPath("x.stl"));
+  EXPECT_FALSE(IsConfigPath("yaml"));
+}
+
+// Every field the config schema carries, compared exactly (bit for bit for
+// doubles): what "loading config.yaml gives the same ExperimentConfig" means.
+// Not compared: source_path, each part's `mesh` as written and key_path.
+void ExpectSameConfig(const ExperimentConfig& a, const ExperimentConfig& b) {
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.structure.spacing, b.structure.spacing);
+  ASSERT_EQ(a.parts.size(), b.parts.size());
+  for (size_t i = 0; i < a.parts.size(); ++i) {
+    SCOPED_TRACE("part " + std::to_string(i));
+    const PartConfig& p = a.parts[i];
+    const PartConfig& q = b.parts[i];
+    EXPECT_EQ(p.name, q.name);
+    EXPECT_EQ(p.role, q.role);
+    EXPECT_EQ(p.mesh_path, q.mesh_path);
+    EXPECT_EQ(p.procedural, q.procedural);
+    EXPECT_EQ(p.sphere.radius, q.sphere.radius);
+    EXPECT_EQ(p.sphere.segments, q.sphere.segments);
+    EXPECT_EQ(p.sphere.rings, q.sphere.rings);
+    EXPECT_EQ(p.sphere.center, q.sphere.center);
+    EXPECT_EQ(p.cubes.count, q.cubes.count);
+    EXPECT_EQ(p.cubes.edge, q.cubes.edge);
+    EXPECT_EQ(p.cubes.region.min, q.cubes.region.min);
+    EXPECT_EQ(p.cubes.region.max, q.cubes.region.max);
+    EXPECT_EQ(p.cubes.min_gap, q.cubes.min_gap);
+    EXPECT_EQ(p.cubes.seed, q.cubes.seed);
+    EXPECT_EQ(p.cubes_seed, q.cubes_seed);
+    EXPECT_EQ(p.cubes.max_tries, q.cubes.max_tries);
+    EXPECT_EQ(p.tubes.tubes, q.tubes.tubes);
+    EXPECT_EQ(p.tubes.size, q.tubes.size);
+    EXPECT_EQ(p.tubes.tube_radius, q.tubes.tube_radius);
+    EXPECT_EQ(p.tubes.around, q.tubes.around);
+    EXPECT_EQ(p.tubes.along, q.tubes.along);
+    EXPECT_EQ(p.tubes.waves, q.tubes.waves);
+    EXPECT_EQ(p.tubes.scale, q.tubes.scale);
+    EXPECT_EQ(p.load.scale, q.load.scale);
+    EXPECT_EQ(p.load.transform.matrix(), q.load.transform.matrix());
+    EXPECT_EQ(p.translate, q.translate);
+    EXPECT_EQ(p.rotate_deg, q.rotate_deg);
+    ASSERT_EQ(p.load.crop_box.has_value(), q.load.crop_box.has_value());
+    if (p.load.crop_box) {
+      EXPECT_EQ(p.load.crop_box->min, q.load.crop_box->min);
+      EXPECT_EQ(p.load.crop_box->max, q.load.crop_box->max);
+    }
+    EXPECT_EQ(p.load.submeshes, q.load.submeshes);
+    EXPECT_EQ(p.load.cleaning.weld_tolerance, q.load.cleaning.weld_tolerance);
+    EXPECT_EQ(p.load.cleaning.min_triangle_area,
+              q.load.cleaning.min_triangle_area);
+    EXPECT_EQ(p.load.cleaning.cancel_opposite_pairs,
+              q.load.cleaning.cancel_opposite_pairs);
+  }
+  EXPECT_EQ(a.vehicle.radius, b.vehicle.radius);
+  EXPECT_EQ(a.sonar.field_of_view_deg, b.sonar.field_of_view_deg);
+  EXPECT_EQ(a.sonar.min_range, b.sonar.min_range);
+  EXPECT_EQ(a.sonar.max_range, b.sonar.max_range);
+  EXPECT_EQ(a.sonar.beam_thickness, b.sonar.beam_thickness);
+  EXPECT_EQ(a.sonar.thickness_samples, b.sonar.thickness_samples);
+  EXPECT_EQ(a.sonar.limit_incidence, b.sonar.limit_incidence);
+  EXPECT_EQ(a.sonar.max_incidence_deg, b.sonar.max_incidence_deg);
+  ASSERT_EQ(a.cspace.has_value(), b.cspace.has_value());
+  if (a.cspace) {
+    EXPECT_EQ(a.cspace->box.min, b.cspace->box.min);
+    EXPECT_EQ(a.cspace->box.max, b.cspace->box.max);
+    EXPECT_EQ(a.cspace->min_pitch, b.cspace->min_pitch);
+    EXPECT_EQ(a.cspace->max_pitch, b.cspace->max_pitch);
+  }
+  ASSERT_EQ(a.start.has_value(), b.start.has_value());
+  if (a.start) {
+    EXPECT_EQ(a.start->position, b.start->position);
+    EXPECT_EQ(a.start->pitch, b.start->pitch);
+  }
+  const RoadmapOptions& p = a.planner;
+  const RoadmapOptions& q = b.planner;
+  EXPECT_EQ(p.k, q.k);
+  EXPECT_EQ(p.missing_view_fraction, q.missing_view_fraction);
+  EXPECT_EQ(p.pitch_weight, q.pitch_weight);
+  EXPECT_EQ(p.seed, q.seed);
+  EXPECT_EQ(p.max_samples, q.max_samples);
+  EXPECT_EQ(p.require_new_coverage, q.require_new_coverage);
+  EXPECT_EQ(p.connector_distance, q.connector_distance);
+  EXPECT_EQ(p.stall_samples, q.stall_samples);
+  EXPECT_EQ(p.view_tries, q.view_tries);
+  EXPECT_EQ(p.view_edge_length, q.view_edge_length);
+  EXPECT_EQ(p.time_limit, q.time_limit);
+  EXPECT_EQ(p.max_batch, q.max_batch);
+  EXPECT_EQ(p.vertical_yaw, q.vertical_yaw);
+  EXPECT_EQ(p.view_search.preferred_range, q.view_search.preferred_range);
+  EXPECT_EQ(p.view_search.view_from_front, q.view_search.view_from_front);
+  EXPECT_EQ(p.view_search.max_front_angle_deg,
+            q.view_search.max_front_angle_deg);
+  EXPECT_EQ(p.view_search.front_weight, q.view_search.front_weight);
+  EXPECT_EQ(p.view_search.max_iterations, q.view_search.max_iterations);
+  const PostmanSolverOptions& s = a.solver;
+  const PostmanSolverOptions& t = b.solver;
+  EXPECT_EQ(s.lp, t.lp);
+  EXPECT_EQ(s.search.time_limit_seconds, t.search.time_limit_seconds);
+  EXPECT_EQ(s.search.relative_gap, t.search.relative_gap);
+  EXPECT_EQ(s.search.node_limit, t.search.node_limit);
+  EXPECT_EQ(s.presolve_rows, t.presolve_rows);
+  EXPECT_EQ(s.use_approximate_incumbent, t.use_approximate_incumbent);
+  EXPECT_EQ(s.search.max_cut_rounds_root, t.search.max_cut_rounds_root);
+  EXPECT_EQ(s.search.max_cut_rounds_node, t.search.max_cut_rounds_node);
+  EXPECT_EQ(s.search.strong_branching_candidates,
+            t.search.strong_branching_candidates);
+  EXPECT_EQ(s.restricted_search.max_runs, t.restricted_search.max_runs);
+  EXPECT_EQ(s.connectivity.usage_cuts, t.connectivity.usage_cuts);
+  EXPECT_EQ(s.connectivity.group_cutset_cuts,
+            t.connectivity.group_cutset_cuts);
+  EXPECT_EQ(s.parity_cuts, t.parity_cuts);
+  EXPECT_EQ(s.cgl_cuts, t.cgl_cuts);
+  EXPECT_EQ(s.ip1_stage_fraction, t.ip1_stage_fraction);
+  EXPECT_EQ(s.search.verbosity, t.search.verbosity);
+}
+
+// `config` written by ExperimentConfigYaml into another folder and loaded
+// back: the same config, and the same text when written again.
+void ExpectRoundTrip(const ExperimentConfig& config) {
+  TempDir dir;
+  const std::string text = ExperimentConfigYaml(config, "a comment\n\nline 3");
+  EXPECT_TRUE(StartsWith(text, "# a comment\n#\n# line 3\nseed: ")) << text;
+  const std::string path = dir.Write("plan/out/config.yaml", text);
+  const ExperimentConfig loaded = LoadExperimentConfig(path);
+  ExpectSameConfig(config, loaded);
+  EXPECT_EQ(ExperimentConfigYaml(loaded, "a comment\n\nline 3"), text);
+}
+
+TEST(ExperimentConfigYaml, EveryRepositoryConfigRoundTrips) {
+  for (const char* name : {"sphere", "cubes", "tubes", "propeller",
+                           "ship_stern", "stern_section", "dtc_stern",
+                           "ship_aurora"}) {
+    SCOPED_TRACE(name);
+    ExpectRoundTrip(LoadExperimentConfig(std::string(COVERWALK_SOURCE_DIR) +
+                                         "/configs/" + name + ".yaml"));
+  }
+}
+
+TEST(ExperimentConfigYaml, EveryKeyAwayFromItsDefaultRoundTrips) {
+  TempDir dir;
+  const std::string path = dir.Write(
+      "configs/all.yaml",
+      "seed: 77\n"
+      "structure:\n"
+      "  spacing: 0.37\n"
+      "  parts:\n"
+      "    - {name: ball, procedural: sphere, radius: 2.5, segments: 7,\n"
+      "       rings: 5, center: [1, 2, 3], role: obstacle, scale: 1.5,\n"
+      "       translate: [0.1, 0.2, 0.3], rotate_deg: [10, 20, 33.3]}\n"
+      "    - {procedural: cubes, count: 3, edge: 0.7,\n"
+      "       region: {min: [-4, -4, -3], max: [4, 4, 3]}, min_gap: 0.5,\n"
+      "       seed: 9, max_tries: 500}\n"
+      "    - {procedural: tubes, tubes: 3, size: 8, tube_radius: 0.4,\n"
+      "       around: 5, along: 24, waves: 3, scale: 0.5}\n"
+      "    - {mesh: ../meshes/hull.stl, scale: 0.001,\n"
+      "       crop: {min: [-1, -2, -3], max: [1, 2, 3]},\n"
+      "       submeshes: [keel, \"rudder \\\"2\\\"\"], weld_tolerance: 1e-5,\n"
+      "       min_triangle_area: 1e-9, cancel_opposite_pairs: true}\n"
+      "vehicle: {radius: 0.8}\n"
+      "sonar: {field_of_view_deg: 24.5, min_range: 0.5, max_range: 12,\n"
+      "        beam_thickness: 0.1, thickness_samples: 3,\n"
+      "        limit_incidence: true, max_incidence_deg: 70.1}\n"
+      "cspace: {min: [-30, -30, -20], max: [30, 30, 10],\n"
+      "         min_pitch_deg: -89.9, max_pitch_deg: 37.3}\n"
+      "start: {position: [0.1, 0.2, 9.3], pitch_deg: -12.34}\n"
+      "planner:\n"
+      "  k: 7\n"
+      "  missing_view_fraction: 0.11\n"
+      "  pitch_weight: 2.5\n"
+      "  max_samples: 1234\n"
+      "  stall_samples: 77\n"
+      "  require_new_coverage: false\n"
+      "  connector_distance: 4.5\n"
+      "  view_tries: 9\n"
+      "  view_edge_length: 0.9\n"
+      "  time_limit: 12.5\n"
+      "  max_batch: 5\n"
+      "  vertical_yaw_deg: -123.4\n"
+      "  view_search: {preferred_range: 3.3, view_from_front: false,\n"
+      "                max_front_angle_deg: 61, front_weight: 0.25,\n"
+      "                max_iterations: 12}\n"
+      "solver:\n"
+      "  lp: ipopt\n"
+      "  time_limit: 7.5\n"
+      "  relative_gap: 0.003\n"
+      "  node_limit: 99\n"
+      "  presolve_rows: false\n"
+      "  use_approximate_incumbent: false\n"
+      "  max_cut_rounds_root: 17\n"
+      "  max_cut_rounds_node: 3\n"
+      "  strong_branching_candidates: 2\n"
+      "  restricted_search_runs: 4\n"
+      "  usage_cuts: false\n"
+      "  group_cutset_cuts: true\n"
+      "  parity_cuts: false\n"
+      "  cgl_cuts: false\n"
+      "  ip1_stage_fraction: 0.35\n"
+      "  log: true\n");
+  const ExperimentConfig config = LoadExperimentConfig(path);
+  // Every value differs from the default, so a key the writer left out
+  // would come back as the default and fail the comparison.
+  ASSERT_EQ(config.parts.size(), 4u);
+  EXPECT_EQ(config.parts[1].cubes_seed, 9u);
+  EXPECT_NE(config.planner.vertical_yaw, 0.0);
+  EXPECT_TRUE(config.parts[3].load.crop_box.has_value());
+  ExpectRoundTrip(config);
+  // The mesh was written relative to configs/; the copy elsewhere still
+  // finds the same file.
+  EXPECT_EQ(config.parts[3].mesh_path,
+            (dir.path() / "meshes" / "hull.stl").string());
+}
+
+TEST(ExperimentConfigYaml, AnglesComeBackBitForBit) {
+  // Degrees that do not survive rad -> deg -> rad by plain arithmetic.
+  for (const double deg : {-89.9, 0.1, 37.3, 45.0, 89.99999, -90.0, 90.0}) {
+    SCOPED_TRACE(deg);
+    TempDir dir;
+    const std::string value = FormatNumber(deg);
+    const ExperimentConfig config = LoadWith(
+        dir, "start: {position: [0, 0, 0], pitch_deg: " + value +
+                 "}\nplanner: {vertical_yaw_deg: " + value + "}\n");
+    ExpectRoundTrip(config);
+    // ... and as written, not as 37.299999999999997.
+    const std::string text = ExperimentConfigYaml(config);
+    EXPECT_TRUE(Contains(text, "  pitch_deg: " + value + "\n")) << text;
+    EXPECT_TRUE(Contains(text, "  vertical_yaw_deg: " + value + "\n")) << text;
+  }
+}
+
+TEST(ExperimentConfigYaml, CubesWithoutASeedStayPlacedByTheRunsSeed) {
+  TempDir dir;
+  const ExperimentConfig config = LoadExperimentConfig(dir.Write(
+      "c.yaml", "seed: 5\nstructure: {parts: [{procedural: cubes}]}\n"));
+  ASSERT_FALSE(config.parts.at(0).cubes_seed.has_value());
+  ExpectRoundTrip(config);
+  const std::string text = ExperimentConfigYaml(config);
+  EXPECT_TRUE(Contains(text, "seed: 5\n")) << text;
+  EXPECT_FALSE(Contains(text, "      seed:")) << text;
+}
+
+TEST(ExperimentConfigYaml, BareMeshWithOverridesRoundTrips) {
+  const ExperimentConfig config = LoadExperimentInput(
+      "meshes/hull.stl", {"structure.spacing=0.25", "sonar.max_range=8"});
+  ExpectRoundTrip(config);
 }
 
 // BuildScene needs the core library.

@@ -118,7 +118,8 @@ const char* const kContractFiles[] = {
     "walk_approx.csv",   "walk_exact.csv",      "walk_arcs.csv",
     "coverage.csv",      "structure_nodes.csv", "roadmap_nodes.csv",
     "roadmap_edges.csv", "structure.ply",       "mesh.obj",
-    "roadmap.ply",       "walk_exact.ply",      "walk_approx.ply"};
+    "roadmap.ply",       "walk_exact.ply",      "walk_approx.ply",
+    "config.yaml"};
 
 TEST(PlanCli, WritesEveryContractFileAndAVerifiedSummary) {
   TempDir tmp;
@@ -380,14 +381,105 @@ TEST(PlanCli, MisspeltOverrideKeyGetsADidYouMean) {
   EXPECT_FALSE(fs::exists(dir));
 }
 
-TEST(PlanCli, OverrideOnABareMeshExitsTwo) {
+TEST(PlanCli, OverrideOnABareMeshIsApplied) {
   TempDir tmp;
   const fs::path dir = tmp.path() / "mesh_set";
   const RunResult run = Plan(SourcePath("tests/data/cube_ascii.stl"), dir,
-                             "--set structure.spacing=1");
+                             "--set structure.spacing=0.4");
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(ReadAll(dir / "config.yaml"), "\n  spacing: 0.4\n"));
+  const RunResult bad = Plan(SourcePath("tests/data/cube_ascii.stl"),
+                             tmp.path() / "bad", "--set planner.kk=5");
+  EXPECT_EQ(bad.exit_code, 2) << Describe(bad);
+  EXPECT_TRUE(Contains(bad.err, "did you mean 'k'?")) << bad.err;
+}
+
+// `coverwalk <args>` run from `cwd`.
+RunResult CoverwalkIn(const fs::path& cwd, const std::string& args) {
+  const fs::path before = fs::current_path();
+  fs::current_path(cwd);
+  RunResult run = Coverwalk(args);
+  fs::current_path(before);
+  return run;
+}
+
+TEST(PlanCli, VerifyOnThePlanFolderReadsItsConfigGraphAndExactWalk) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "cubes";
+  ASSERT_EQ(Plan(SourcePath("configs/cubes.yaml"), dir,
+                 "--seed 2 --set planner.k=8")
+                .exit_code,
+            0);
+  const RunResult run = Coverwalk("verify " + ShellQuote(dir.string()));
+  EXPECT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "verify: walk " + (dir / "walk_exact.csv").string() +
+                                    " on graph " + (dir / "graph.cwg").string() +
+                                    " (config " +
+                                    (dir / "config.yaml").string() + ")"))
+      << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "status:                  verified"))
+      << Describe(run);
+  // --walk and --graph still choose.
+  const RunResult approx = Coverwalk("verify " + ShellQuote(dir.string()) +
+                                     " --walk " +
+                                     ShellQuote((dir / "walk_approx.csv").string()));
+  EXPECT_EQ(approx.exit_code, 0) << Describe(approx);
+  EXPECT_TRUE(Contains(approx.out, "walk_approx.csv on graph")) << Describe(approx);
+  // An edited walk in the folder fails.
+  std::string csv = ReadAll(dir / "walk_exact.csv");
+  csv.replace(csv.find("\n1,") + 1, 2, "7,");
+  std::ofstream(dir / "walk_exact.csv") << csv;
+  const RunResult edited = Coverwalk("verify " + ShellQuote(dir.string()));
+  EXPECT_EQ(edited.exit_code, 3) << Describe(edited);
+  EXPECT_TRUE(Contains(edited.out, "step 1: the row's step column says 7"))
+      << Describe(edited);
+}
+
+TEST(PlanCli, BareMeshPlanIsVerifiedFromItsFolderAnywhere) {
+  TempDir tmp;
+  // Planned from the source folder with a relative mesh path, verified from
+  // elsewhere: config.yaml holds the mesh's absolute path.
+  const fs::path dir = tmp.path() / "cube";
+  const RunResult plan = CoverwalkIn(
+      COVERWALK_SOURCE_DIR, "plan tests/data/cube_ascii.stl --out " +
+                                ShellQuote(dir.string()) +
+                                " --no-figures --quiet --set structure.spacing=0.4");
+  ASSERT_EQ(plan.exit_code, 0) << Describe(plan);
+  const RunResult run =
+      CoverwalkIn(tmp.path(), "verify cube --quiet");
+  EXPECT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(run.out.starts_with("verify: verified,")) << Describe(run);
+}
+
+TEST(PlanCli, RunningThePlanFoldersConfigRepeatsTheExperiment) {
+  TempDir tmp;
+  const fs::path first = tmp.path() / "first";
+  const fs::path again = tmp.path() / "again";
+  ASSERT_EQ(Plan(SourcePath("configs/cubes.yaml"), first,
+                 "--seed 4 --set planner.k=7 --set sonar.max_range=9")
+                .exit_code,
+            0);
+  const RunResult run =
+      Plan(ShellQuote((first / "config.yaml").string()), again);
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  for (const char* name : {"graph.cwg", "walk_exact.csv", "walk_approx.csv",
+                           "structure_nodes.csv"}) {
+    EXPECT_EQ(ReadAll(first / name), ReadAll(again / name)) << name;
+  }
+  const std::string json = ReadAll(again / "summary.json");
+  EXPECT_EQ(JsonField(json, "seed"), "4");
+}
+
+TEST(PlanCli, VerifyOnAFolderWithoutConfigYamlNamesIt) {
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "old";
+  fs::create_directories(dir);
+  const RunResult run = Coverwalk("verify " + ShellQuote(dir.string()));
   EXPECT_EQ(run.exit_code, 2) << Describe(run);
-  EXPECT_TRUE(Contains(run.err, "--set")) << run.err;
-  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+  EXPECT_TRUE(run.err.starts_with("error: " + dir.string() +
+                                  ": a plan folder without config.yaml"))
+      << Describe(run);
+  EXPECT_TRUE(run.out.empty()) << Describe(run);
 }
 
 TEST(PlanCli, StartInsideTheStructureExitsTwoNamingTheStart) {

@@ -527,6 +527,20 @@ TEST(Sweep, BadSweepFilesAreRejectedNamingTheKey) {
   EXPECT_TRUE(Contains(error("config: nowhere.yaml\n"), "does not exist"));
 }
 
+TEST(Sweep, AMeshFileConfigIsCheckedLikeAConfig) {
+  TempDir dir;
+  const std::string mesh = Source("tests/data/cube.off");
+  const SweepSpec good = ReadSweepSpec(dir.Write(
+      "good.yaml", "config: " + mesh + "\nparameters:\n  planner.k: [5, 6]\n"));
+  EXPECT_NO_THROW(ValidateSweepCells(good, SweepCells(good)));
+  const SweepSpec bad = ReadSweepSpec(dir.Write(
+      "bad.yaml", "config: " + mesh + "\nparameters:\n  planner.kk: [5]\n"));
+  const std::string error =
+      ErrorOf([&] { ValidateSweepCells(bad, SweepCells(bad)); });
+  EXPECT_TRUE(Contains(error, "planner.kk: unknown key; did you mean 'k'?"))
+      << error;
+}
+
 TEST(Sweep, UnknownConfigKeyExitsWith2BeforeRunningAnything) {
   TempDir dir;
   const std::string file =
