@@ -221,9 +221,8 @@ std::optional<std::string> ClosestMatch(
     const bool prefix =
         shorter >= 3 && (lower_candidate.starts_with(lower_word) ||
                          lower_word.starts_with(lower_candidate));
-    const bool plausible =
-        prefix ||
-        (distance <= threshold && distance < static_cast<int>(longer));
+    const bool plausible = prefix || (distance <= threshold &&
+                                      distance < static_cast<int>(longer));
     if (plausible && distance < best_distance) {
       best = candidate;
       best_distance = distance;
@@ -353,8 +352,8 @@ size_t ConfigValue::AsChoice(const std::vector<std::string>& names) const {
     if (names[i] == text) return i;
   }
   const std::string message = "unknown value " + Quoted(text) +
-                              DidYouMean(text, names) + " (accepted: " +
-                              Join(names, ", ") + ")";
+                              DidYouMean(text, names) +
+                              " (accepted: " + Join(names, ", ") + ")";
   throw Error(message);
 }
 

@@ -1,14 +1,14 @@
 #include "experiments/experiment_config.h"
 
+#include <yaml-cpp/yaml.h>
+
 #include <array>
 #include <cctype>
 #include <cmath>
-#include <limits>
 #include <filesystem>
+#include <limits>
 #include <set>
 #include <utility>
-
-#include <yaml-cpp/yaml.h>
 
 #include "core/errors.h"
 #include "core/inspection_problem.h"
@@ -457,8 +457,8 @@ ExperimentConfig LoadExperimentConfig(
     const std::string& path, const std::vector<std::string>& overrides) {
   ConfigDocument document = ConfigDocument::LoadFile(path);
   document.ApplyOverrides(overrides);
-  ExperimentConfig config = ReadExperimentConfig(
-      document, std::filesystem::path(path).parent_path());
+  ExperimentConfig config =
+      ReadExperimentConfig(document, std::filesystem::path(path).parent_path());
   config.source_path = path;
   return config;
 }
@@ -489,9 +489,9 @@ ExperimentConfig LoadExperimentInput(
   YAML::Emitter yaml;
   yaml << YAML::BeginMap << YAML::Key << "structure" << YAML::Value
        << YAML::BeginMap << YAML::Key << "parts" << YAML::Value
-       << YAML::BeginSeq << YAML::BeginMap << YAML::Key << "mesh"
-       << YAML::Value << YAML::DoubleQuoted << path << YAML::EndMap
-       << YAML::EndSeq << YAML::EndMap << YAML::EndMap;
+       << YAML::BeginSeq << YAML::BeginMap << YAML::Key << "mesh" << YAML::Value
+       << YAML::DoubleQuoted << path << YAML::EndMap << YAML::EndSeq
+       << YAML::EndMap << YAML::EndMap;
   ConfigDocument document = ConfigDocument::Parse(yaml.c_str(), path);
   document.ApplyOverrides(overrides);
   ExperimentConfig config =
@@ -715,10 +715,8 @@ std::string ExperimentConfigYaml(const ExperimentConfig& config,
   }
   y.Key(2, "presolve_rows", Bool(s.presolve_rows));
   y.Key(2, "use_approximate_incumbent", Bool(s.use_approximate_incumbent));
-  y.Key(2, "max_cut_rounds_root",
-        std::to_string(s.search.max_cut_rounds_root));
-  y.Key(2, "max_cut_rounds_node",
-        std::to_string(s.search.max_cut_rounds_node));
+  y.Key(2, "max_cut_rounds_root", std::to_string(s.search.max_cut_rounds_root));
+  y.Key(2, "max_cut_rounds_node", std::to_string(s.search.max_cut_rounds_node));
   y.Key(2, "strong_branching_candidates",
         std::to_string(s.search.strong_branching_candidates));
   y.Key(2, "restricted_search_runs",

@@ -151,10 +151,10 @@ std::string PlanConfigYaml(const PlanArgs& args,
       "plan` on it runs\nthe same experiment.";
   if (!experiment.start) {
     const Vec3& p = q0.position;
-    comment += "\nThe config gives no start; plan found\n  start: {position: [" +
-               FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ", " +
-               FormatNumber(p.z()) + "], pitch_deg: " +
-               FormatNumber(RadToDeg(q0.pitch)) + "}";
+    comment += "\nThe config gives no start; plan found\n  start: {position: ";
+    comment += "[" + FormatNumber(p.x()) + ", " + FormatNumber(p.y()) + ", " +
+               FormatNumber(p.z()) + "], pitch_deg: ";
+    comment += FormatNumber(RadToDeg(q0.pitch)) + "}";
   }
   return ExperimentConfigYaml(experiment, comment);
 }

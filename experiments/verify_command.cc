@@ -2,9 +2,9 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
-#include <system_error>
 #include <iostream>
 #include <memory>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -31,8 +31,9 @@ VerifyInputs ResolveVerifyInputs(const VerifyArgs& args) {
     for (const auto& [name, value] :
          {std::pair{"--graph", &args.graph}, std::pair{"--walk", &args.walk}}) {
       if (value->empty()) {
-        throw InputError(std::string(name) + ": required with a config or "
-                         "mesh file such as " + args.input +
+        throw InputError(std::string(name) +
+                         ": required with a config or mesh file such as " +
+                         args.input +
                          " (or give a plan folder: coverwalk verify DIR)");
       }
     }
@@ -41,8 +42,9 @@ VerifyInputs ResolveVerifyInputs(const VerifyArgs& args) {
   const fs::path dir(args.input);
   in.config = (dir / "config.yaml").string();
   if (!fs::exists(in.config, ec)) {
-    throw InputError(args.input + ": a plan folder without config.yaml (plan "
-                     "writes it); give the config it was planned with: "
+    throw InputError(args.input +
+                     ": a plan folder without config.yaml (plan writes it); "
+                     "give the config it was planned with: "
                      "coverwalk verify CONFIG --graph " +
                      (dir / "graph.cwg").string() + " --walk " +
                      (dir / "walk.csv").string());
@@ -80,7 +82,8 @@ int RunVerify(const VerifyArgs& args, std::ostream& out) {
   const CoverageGraph graph = LoadCoverageGraph(in.graph);
 
   // The problem exactly as build-graph builds it.
-  const ExperimentConfig config = LoadExperimentInput(in.config, args.overrides);
+  const ExperimentConfig config =
+      LoadExperimentInput(in.config, args.overrides);
   BuiltScene built = BuildScene(config);
   const std::unique_ptr<InspectionProblem> problem =
       MakeInspectionProblem(config, std::move(built));
@@ -90,8 +93,8 @@ int RunVerify(const VerifyArgs& args, std::ostream& out) {
   if (args.quiet) {
     out << result.BriefReport() << "\n";
   } else {
-    out << "verify: walk " << in.walk << " on graph " << in.graph
-        << " (config " << in.config << ")\n"
+    out << "verify: walk " << in.walk << " on graph " << in.graph << " (config "
+        << in.config << ")\n"
         << result.FullReport();
   }
   out.flush();

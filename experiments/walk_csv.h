@@ -24,10 +24,10 @@ namespace coverwalk {
 
 // One row of a walk CSV, in the units of the code (radians).
 struct WalkWaypoint {
-  int64_t step = 0;    // the step column as written (row k should say k)
-  int32_t arc = -1;    // -1 for row 0 (q0), otherwise the arc id
-  Configuration pose;  // position [m], pitch [rad]
-  double yaw = 0.0;    // rad
+  int64_t step = 0;     // the step column as written (row k should say k)
+  int32_t arc = -1;     // -1 for row 0 (q0), otherwise the arc id
+  Configuration pose;   // position [m], pitch [rad]
+  double yaw = 0.0;     // rad
   double length = 0.0;  // m, cumulative
 };
 

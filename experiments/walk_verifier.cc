@@ -49,13 +49,13 @@ struct Leg {
   size_t first_step = 0;  // first step (1-based) travelling it
   Configuration from;
   Configuration to;
-  double yaw = 0.0;           // the yaw the sonar is simulated with
-  bool first_of_arc = true;   // the graph-arc checks (yaw) run once per arc
+  double yaw = 0.0;          // the yaw the sonar is simulated with
+  bool first_of_arc = true;  // the graph-arc checks (yaw) run once per arc
   bool outside_cspace = false;
   bool from_outside = false;  // which end left the box (the first one)
   bool collides = false;
   bool yaw_mismatch = false;
-  double model_yaw = 0.0;     // psi_uv of the arc's graph nodes
+  double model_yaw = 0.0;  // psi_uv of the arc's graph nodes
   std::vector<int32_t> observed;
   int64_t cached_only = 0;
   int64_t simulated_only = 0;
@@ -207,12 +207,12 @@ std::string WalkVerifyResult::FullReport() const {
     << " distinct)\n"
     << "  invalid arc ids:         " << invalid_arc_ids << "\n"
     << "  breaks:                  " << breaks << "\n"
-    << "  closed at depot:         " << (closed_at_depot ? "yes" : "no") << "\n";
+    << "  closed at depot:         " << (closed_at_depot ? "yes" : "no")
+    << "\n";
   if (waypoints > 0) {
     s << "  waypoints:               " << waypoints << " rows, "
       << misnumbered_rows << " misnumbered, " << mismatched_rows
-      << " off the graph, " << length_mismatch_rows
-      << " with a wrong length\n";
+      << " off the graph, " << length_mismatch_rows << " with a wrong length\n";
   }
   s << "  colliding arcs:          " << collision_arcs << "\n"
     << "  arcs outside C-space:    " << outside_cspace_arcs << "\n"
@@ -301,9 +301,9 @@ void CheckWaypoints(const CoverageGraph& graph,
       cumulative += (graph.nodes[static_cast<size_t>(arc.head)].position -
                      graph.nodes[static_cast<size_t>(arc.tail)].position)
                         .norm();
-      name = "step " + std::to_string(k) + " (arc " +
-             std::to_string(row.arc) + ", node " + std::to_string(arc.tail) +
-             " -> node " + std::to_string(arc.head) + ")";
+      name = "step " + std::to_string(k) + " (arc " + std::to_string(row.arc) +
+             ", node " + std::to_string(arc.tail) + " -> node " +
+             std::to_string(arc.head) + ")";
     }
     const Configuration& q = graph.nodes[static_cast<size_t>(node)];
     std::vector<std::string> off;
@@ -320,7 +320,8 @@ void CheckWaypoints(const CoverageGraph& graph,
     }
     if (yaw_arc >= 0) {
       const double yaw = graph.arcs[static_cast<size_t>(yaw_arc)].yaw;
-      if (!(AngleDifference(row.yaw, yaw) <= options.waypoint_angle_tolerance)) {
+      if (!(AngleDifference(row.yaw, yaw) <=
+            options.waypoint_angle_tolerance)) {
         off.push_back("yaw " + Degrees(row.yaw) + ", arc " +
                       std::to_string(yaw_arc) + "'s is " + Degrees(yaw));
       }
@@ -383,8 +384,8 @@ std::vector<Leg> DistinctLegs(const CoverageGraph& graph,
       leg.yaw = (*rows)[i + 1].yaw;
     }
     std::vector<int32_t>& same_arc = of_arc[static_cast<size_t>(id)];
-    const bool seen = std::any_of(
-        same_arc.begin(), same_arc.end(), [&](int32_t other) {
+    const bool seen =
+        std::any_of(same_arc.begin(), same_arc.end(), [&](int32_t other) {
           const Leg& o = legs[static_cast<size_t>(other)];
           return SamePose(o.from, leg.from) && SamePose(o.to, leg.to) &&
                  o.yaw == leg.yaw;
@@ -458,11 +459,10 @@ WalkVerifyResult Verify(const InspectionProblem& problem,
         graph.arcs[static_cast<size_t>(last)].head != graph.depot) {
       result.closed_at_depot = false;
       collect.Problem("walk does not end at the depot (node " + depot + "): " +
-                      (valid(last)
-                           ? ArcName(graph, arcs.size(), last) +
-                                 " ends at node " +
-                                 std::to_string(graph.arcs[last].head)
-                           : "its last arc id is out of range"));
+                      (valid(last) ? ArcName(graph, arcs.size(), last) +
+                                         " ends at node " +
+                                         std::to_string(graph.arcs[last].head)
+                                   : "its last arc id is out of range"));
     }
   }
 
@@ -509,8 +509,7 @@ WalkVerifyResult Verify(const InspectionProblem& problem,
       const Configuration& q = leg.from_outside ? leg.from : leg.to;
       const std::string where =
           rows == nullptr
-              ? "node " +
-                    std::to_string(leg.from_outside ? arc.tail : arc.head)
+              ? "node " + std::to_string(leg.from_outside ? arc.tail : arc.head)
               : "the waypoint of step " +
                     std::to_string(leg.first_step - (leg.from_outside ? 1 : 0));
       collect.Problem(name + " leaves the C-space box: " + where + " at " +

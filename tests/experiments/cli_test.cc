@@ -111,8 +111,9 @@ TEST(CoverwalkCli, UsageErrorsExitWith2) {
 TEST(CoverwalkCli, UnknownOrMissingCommandIsNamedAndTheVerbsListed) {
   const RunResult bogus = Coverwalk("bogus");
   EXPECT_EQ(bogus.exit_code, 2) << Describe(bogus);
-  EXPECT_TRUE(bogus.err.starts_with("error: unknown command 'bogus' (commands: "
-                                    "mesh-info, build-graph, solve, verify, "))
+  EXPECT_TRUE(
+      bogus.err.starts_with("error: unknown command 'bogus' (commands: "
+                            "mesh-info, build-graph, solve, verify, "))
       << Describe(bogus);
   for (const char* verb : {"plan", "sweep", "table", "plot", "help"}) {
     EXPECT_TRUE(Contains(bogus.err, verb)) << verb << "\n" << Describe(bogus);
@@ -124,8 +125,9 @@ TEST(CoverwalkCli, UnknownOrMissingCommandIsNamedAndTheVerbsListed) {
       << Describe(typo);
   const RunResult none = Coverwalk("");
   EXPECT_EQ(none.exit_code, 2) << Describe(none);
-  EXPECT_TRUE(none.err.starts_with("error: a command is required (commands: "
-                                   "mesh-info, "))
+  EXPECT_TRUE(
+      none.err.starts_with("error: a command is required (commands: "
+                           "mesh-info, "))
       << Describe(none);
   EXPECT_FALSE(Contains(bogus.err + typo.err + none.err, "subcommand"));
 }
@@ -188,20 +190,20 @@ TEST(CoverwalkCli, BuildGraphSolveAndVerifyTakeBareMeshFiles) {
                   ShellQuote(graph) + " --quiet" + set);
     ASSERT_EQ(build.exit_code, 0) << Describe(build);
     EXPECT_TRUE(Contains(build.out, "roadmap (complete)")) << Describe(build);
-    const RunResult solve = Coverwalk("solve " + ShellQuote(graph) + " --out " +
-                                      ShellQuote(out) + " --mode exact --quiet");
+    const RunResult solve =
+        Coverwalk("solve " + ShellQuote(graph) + " --out " + ShellQuote(out) +
+                  " --mode exact --quiet");
     ASSERT_EQ(solve.exit_code, 0) << Describe(solve);
-    const RunResult verify =
-        Coverwalk("verify " + ShellQuote(mesh) + " --graph " +
-                  ShellQuote(graph) + " --walk " +
-                  ShellQuote(out + "/walk_exact.csv") + " --quiet" + set);
+    const RunResult verify = Coverwalk(
+        "verify " + ShellQuote(mesh) + " --graph " + ShellQuote(graph) +
+        " --walk " + ShellQuote(out + "/walk_exact.csv") + " --quiet" + set);
     EXPECT_EQ(verify.exit_code, 0) << Describe(verify);
-    EXPECT_TRUE(verify.out.starts_with("verify: verified,")) << Describe(verify);
+    EXPECT_TRUE(verify.out.starts_with("verify: verified,"))
+        << Describe(verify);
     // Without the override the structure differs: the graph is not its.
-    const RunResult other =
-        Coverwalk("verify " + ShellQuote(mesh) + " --graph " +
-                  ShellQuote(graph) + " --walk " +
-                  ShellQuote(out + "/walk_exact.csv") + " --quiet");
+    const RunResult other = Coverwalk(
+        "verify " + ShellQuote(mesh) + " --graph " + ShellQuote(graph) +
+        " --walk " + ShellQuote(out + "/walk_exact.csv") + " --quiet");
     EXPECT_EQ(other.exit_code, 2) << Describe(other);
     EXPECT_TRUE(Contains(other.err, "num_targets")) << Describe(other);
   }

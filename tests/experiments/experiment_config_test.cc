@@ -651,8 +651,7 @@ void ExpectSameConfig(const ExperimentConfig& a, const ExperimentConfig& b) {
             t.search.strong_branching_candidates);
   EXPECT_EQ(s.restricted_search.max_runs, t.restricted_search.max_runs);
   EXPECT_EQ(s.connectivity.usage_cuts, t.connectivity.usage_cuts);
-  EXPECT_EQ(s.connectivity.group_cutset_cuts,
-            t.connectivity.group_cutset_cuts);
+  EXPECT_EQ(s.connectivity.group_cutset_cuts, t.connectivity.group_cutset_cuts);
   EXPECT_EQ(s.parity_cuts, t.parity_cuts);
   EXPECT_EQ(s.cgl_cuts, t.cgl_cuts);
   EXPECT_EQ(s.ip1_stage_fraction, t.ip1_stage_fraction);
@@ -672,9 +671,9 @@ void ExpectRoundTrip(const ExperimentConfig& config) {
 }
 
 TEST(ExperimentConfigYaml, EveryRepositoryConfigRoundTrips) {
-  for (const char* name : {"sphere", "cubes", "tubes", "propeller",
-                           "ship_stern", "stern_section", "dtc_stern",
-                           "ship_aurora"}) {
+  for (const char* name :
+       {"sphere", "cubes", "tubes", "propeller", "ship_stern", "stern_section",
+        "dtc_stern", "ship_aurora"}) {
     SCOPED_TRACE(name);
     ExpectRoundTrip(LoadExperimentConfig(std::string(COVERWALK_SOURCE_DIR) +
                                          "/configs/" + name + ".yaml"));
@@ -761,9 +760,9 @@ TEST(ExperimentConfigYaml, AnglesComeBackBitForBit) {
     SCOPED_TRACE(deg);
     TempDir dir;
     const std::string value = FormatNumber(deg);
-    const ExperimentConfig config = LoadWith(
-        dir, "start: {position: [0, 0, 0], pitch_deg: " + value +
-                 "}\nplanner: {vertical_yaw_deg: " + value + "}\n");
+    const ExperimentConfig config =
+        LoadWith(dir, "start: {position: [0, 0, 0], pitch_deg: " + value +
+                          "}\nplanner: {vertical_yaw_deg: " + value + "}\n");
     ExpectRoundTrip(config);
     // ... and as written, not as 37.299999999999997.
     const std::string text = ExperimentConfigYaml(config);

@@ -374,8 +374,8 @@ TEST(PlanCli, MisspeltOverrideKeyGetsADidYouMean) {
   const RunResult run =
       Plan(SourcePath("configs/cubes.yaml"), dir, "--set planner.kk=5");
   EXPECT_EQ(run.exit_code, 2) << Describe(run);
-  EXPECT_TRUE(Contains(run.err,
-                       "planner.kk: unknown key; did you mean 'k'? (accepted: "))
+  EXPECT_TRUE(Contains(
+      run.err, "planner.kk: unknown key; did you mean 'k'? (accepted: "))
       << run.err;
   EXPECT_TRUE(Contains(run.err, "[from override 'planner.kk=5']")) << run.err;
   EXPECT_FALSE(fs::exists(dir));
@@ -406,25 +406,26 @@ RunResult CoverwalkIn(const fs::path& cwd, const std::string& args) {
 TEST(PlanCli, VerifyOnThePlanFolderReadsItsConfigGraphAndExactWalk) {
   TempDir tmp;
   const fs::path dir = tmp.path() / "cubes";
-  ASSERT_EQ(Plan(SourcePath("configs/cubes.yaml"), dir,
-                 "--seed 2 --set planner.k=8")
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      Plan(SourcePath("configs/cubes.yaml"), dir, "--seed 2 --set planner.k=8")
+          .exit_code,
+      0);
   const RunResult run = Coverwalk("verify " + ShellQuote(dir.string()));
   EXPECT_EQ(run.exit_code, 0) << Describe(run);
-  EXPECT_TRUE(Contains(run.out, "verify: walk " + (dir / "walk_exact.csv").string() +
-                                    " on graph " + (dir / "graph.cwg").string() +
-                                    " (config " +
-                                    (dir / "config.yaml").string() + ")"))
+  EXPECT_TRUE(
+      Contains(run.out, "verify: walk " + (dir / "walk_exact.csv").string() +
+                            " on graph " + (dir / "graph.cwg").string() +
+                            " (config " + (dir / "config.yaml").string() + ")"))
       << Describe(run);
   EXPECT_TRUE(Contains(run.out, "status:                  verified"))
       << Describe(run);
-  // --walk and --graph still choose.
-  const RunResult approx = Coverwalk("verify " + ShellQuote(dir.string()) +
-                                     " --walk " +
-                                     ShellQuote((dir / "walk_approx.csv").string()));
+  // An explicit --walk still chooses.
+  const RunResult approx =
+      Coverwalk("verify " + ShellQuote(dir.string()) + " --walk " +
+                ShellQuote((dir / "walk_approx.csv").string()));
   EXPECT_EQ(approx.exit_code, 0) << Describe(approx);
-  EXPECT_TRUE(Contains(approx.out, "walk_approx.csv on graph")) << Describe(approx);
+  EXPECT_TRUE(Contains(approx.out, "walk_approx.csv on graph"))
+      << Describe(approx);
   // An edited walk in the folder fails.
   std::string csv = ReadAll(dir / "walk_exact.csv");
   csv.replace(csv.find("\n1,") + 1, 2, "7,");
@@ -441,12 +442,11 @@ TEST(PlanCli, BareMeshPlanIsVerifiedFromItsFolderAnywhere) {
   // elsewhere: config.yaml holds the mesh's absolute path.
   const fs::path dir = tmp.path() / "cube";
   const RunResult plan = CoverwalkIn(
-      COVERWALK_SOURCE_DIR, "plan tests/data/cube_ascii.stl --out " +
-                                ShellQuote(dir.string()) +
-                                " --no-figures --quiet --set structure.spacing=0.4");
+      COVERWALK_SOURCE_DIR,
+      "plan tests/data/cube_ascii.stl --out " + ShellQuote(dir.string()) +
+          " --no-figures --quiet --set structure.spacing=0.4");
   ASSERT_EQ(plan.exit_code, 0) << Describe(plan);
-  const RunResult run =
-      CoverwalkIn(tmp.path(), "verify cube --quiet");
+  const RunResult run = CoverwalkIn(tmp.path(), "verify cube --quiet");
   EXPECT_EQ(run.exit_code, 0) << Describe(run);
   EXPECT_TRUE(run.out.starts_with("verify: verified,")) << Describe(run);
 }

@@ -215,8 +215,9 @@ TEST_F(SolveAndVerifyCli, WalkWithoutItsFirstArcFailsWithCode3AtTheDepot) {
       << Describe(run);
   // The reported cumulative lengths still include the removed arc.
   EXPECT_TRUE(Contains(run.out, "step 1: length_m ")) << Describe(run);
-  EXPECT_TRUE(Contains(run.out, "differs from the cumulative length "
-                                "re-measured from the graph"))
+  EXPECT_TRUE(Contains(run.out,
+                       "differs from the cumulative length "
+                       "re-measured from the graph"))
       << Describe(run);
 }
 
@@ -230,8 +231,7 @@ TEST_F(SolveAndVerifyCli, WalkWithAMiddleRowRemovedFailsWithCode3AtTheBreak) {
   const RunResult run = Verify(walk);
   EXPECT_EQ(run.exit_code, kExitVerificationFailed) << Describe(run);
   EXPECT_TRUE(Contains(run.out, "breaks:                  1")) << Describe(run);
-  EXPECT_TRUE(Contains(run.out,
-                       "message:                 steps 1 -> 2: arc "))
+  EXPECT_TRUE(Contains(run.out, "message:                 steps 1 -> 2: arc "))
       << Describe(run);
 }
 
@@ -463,8 +463,9 @@ TEST(SolveCli, UnreachableTargetIsAnInfeasibleStatusNamingItWithNoWalkFile) {
   for (const std::string& line : Lines(run.out)) {
     if (!line.starts_with("approx") && !line.starts_with("exact")) continue;
     EXPECT_TRUE(Contains(line, "infeasible")) << line;
-    EXPECT_TRUE(Contains(line, "1 target(s) observed only by arcs that no "
-                               "closed walk through the depot can use: 1"))
+    EXPECT_TRUE(Contains(line,
+                         "1 target(s) observed only by arcs that no "
+                         "closed walk through the depot can use: 1"))
         << Describe(run);
   }
   EXPECT_EQ(Lines(run.out).size(), 3u) << Describe(run);

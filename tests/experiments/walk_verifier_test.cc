@@ -288,8 +288,7 @@ TEST(VerifyWalk, ArcIdsOutOfRangeAreProblemsNotCrashes) {
   EXPECT_FALSE(r.arcs_consistent);
   EXPECT_FALSE(r.closed_at_depot);
   EXPECT_TRUE(AnyContains(
-      r.problems,
-      "step 2: arc id " + std::to_string(n) + " is out of range"))
+      r.problems, "step 2: arc id " + std::to_string(n) + " is out of range"))
       << r.FullReport();
 
   Walk walk = EveryArcWalk(G());
@@ -479,11 +478,11 @@ TEST(VerifyWaypoints, WaypointMovedThreeMetresFailsNamingItsStep) {
   const WalkVerifyResult r = VerifyWaypoints(P(), G(), rows);
   EXPECT_FALSE(r.verified());
   EXPECT_EQ(r.mismatched_rows, 1);
-  EXPECT_TRUE(AnyContains(r.problems, "step 5 (arc " +
-                                          std::to_string(rows[5].arc) +
-                                          ", node "))
+  EXPECT_TRUE(AnyContains(
+      r.problems, "step 5 (arc " + std::to_string(rows[5].arc) + ", node "))
       << r.FullReport();
-  EXPECT_TRUE(AnyContains(r.problems, " m is 3 m from node ")) << r.FullReport();
+  EXPECT_TRUE(AnyContains(r.problems, " m is 3 m from node "))
+      << r.FullReport();
   // VerifyWalk, which flies the graph's nodes, knows nothing of the rows.
   EXPECT_TRUE(VerifyWalk(P(), G(), WalkOfWaypoints(rows)).verified());
 }
@@ -558,13 +557,13 @@ TEST(VerifyWaypoints, WrongLengthNamesTheFirstRowAndCountsTheRest) {
   EXPECT_FALSE(one.verified());
   EXPECT_EQ(one.length_mismatch_rows, 1);
   EXPECT_EQ(one.num_problems, 1) << one.FullReport();
-  EXPECT_TRUE(AnyContains(one.problems, "step 4: length_m ")) << one.FullReport();
+  EXPECT_TRUE(AnyContains(one.problems, "step 4: length_m "))
+      << one.FullReport();
 
   rows = EveryArcRows();
   for (size_t k = 10; k < rows.size(); ++k) rows[k].length += 2.0;
   const WalkVerifyResult drift = VerifyWaypoints(P(), G(), rows);
-  EXPECT_EQ(drift.length_mismatch_rows,
-            static_cast<int64_t>(rows.size()) - 10);
+  EXPECT_EQ(drift.length_mismatch_rows, static_cast<int64_t>(rows.size()) - 10);
   EXPECT_EQ(drift.num_problems, 1) << drift.FullReport();
   EXPECT_TRUE(AnyContains(drift.problems, "step 10: length_m "))
       << drift.FullReport();
