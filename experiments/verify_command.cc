@@ -1,151 +1,70 @@
 #include "experiments/verify_command.h"
 
 #include <CLI/CLI.hpp>
-#include <charconv>
-#include <cmath>
-#include <cstdint>
-#include <fstream>
+#include <filesystem>
 #include <iostream>
-#include <limits>
 #include <memory>
-#include <sstream>
-#include <string_view>
+#include <system_error>
 #include <utility>
+#include <vector>
 
 #include "core/coverage_graph.h"
 #include "core/errors.h"
 #include "core/inspection_problem.h"
 #include "experiments/experiment_config.h"
 #include "experiments/scene_builder.h"
+#include "experiments/walk_csv.h"
 #include "experiments/walk_verifier.h"
 
 namespace coverwalk {
-namespace {
 
-constexpr std::string_view kWalkCsvHeader =
-    "step,arc,x,y,z,yaw_deg,pitch_deg,length_m";
-constexpr size_t kWalkCsvFields = 8;
-constexpr const char* kFieldNames[kWalkCsvFields] = {
-    "step", "arc", "x", "y", "z", "yaw_deg", "pitch_deg", "length_m"};
-
-std::vector<std::string_view> SplitCommas(std::string_view line) {
-  std::vector<std::string_view> fields;
-  size_t begin = 0;
-  while (true) {
-    const size_t comma = line.find(',', begin);
-    if (comma == std::string_view::npos) {
-      fields.push_back(line.substr(begin));
-      return fields;
-    }
-    fields.push_back(line.substr(begin, comma - begin));
-    begin = comma + 1;
+VerifyInputs ResolveVerifyInputs(const VerifyArgs& args) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  if (!fs::exists(args.input, ec)) {
+    throw InputError(args.input +
+                     ": no such file or folder (expected a plan folder, a "
+                     "config (.yaml) or a mesh file)");
   }
-}
-
-// A plain decimal integer (optional '-', digits, nothing else).
-bool ParseInteger(std::string_view text, int64_t* value) {
-  if (text.empty()) return false;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, *value);
-  return ec == std::errc() && ptr == end;
-}
-
-// A finite decimal number.
-bool ParseFinite(std::string_view text, double* value) {
-  if (text.empty()) return false;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, *value);
-  return ec == std::errc() && ptr == end && std::isfinite(*value);
-}
-
-}  // namespace
-
-Walk ParseWalkCsv(std::istream& in, const std::string& source_name) {
-  auto error = [&](int64_t line, const std::string& what) {
-    return InputError(source_name + ", line " + std::to_string(line) + ": " +
-                      what);
-  };
-  Walk walk;
-  bool have_header = false;
-  int64_t rows = 0;  // data rows read so far
-  int64_t line_number = 0;
-  std::string line;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    if (!have_header) {
-      if (line != kWalkCsvHeader) {
-        throw error(line_number, "found '" + line + "', expected the header '" +
-                                     std::string(kWalkCsvHeader) + "'");
-      }
-      have_header = true;
-      continue;
-    }
-    const std::vector<std::string_view> fields = SplitCommas(line);
-    if (fields.size() != kWalkCsvFields) {
-      throw error(line_number, std::to_string(fields.size()) +
-                                   " fields, expected " +
-                                   std::to_string(kWalkCsvFields) + " (" +
-                                   std::string(kWalkCsvHeader) + ")");
-    }
-    int64_t step = 0;
-    int64_t arc = 0;
-    if (!ParseInteger(fields[0], &step) || step < 0) {
-      throw error(line_number, "step '" + std::string(fields[0]) +
-                                   "' is not an integer >= 0");
-    }
-    if (!ParseInteger(fields[1], &arc) ||
-        arc > std::numeric_limits<int32_t>::max() ||
-        arc < std::numeric_limits<int32_t>::min()) {
-      throw error(line_number, "arc '" + std::string(fields[1]) +
-                                   "' is not a 32-bit integer");
-    }
-    double numbers[kWalkCsvFields] = {};
-    for (size_t f = 2; f < kWalkCsvFields; ++f) {
-      if (!ParseFinite(fields[f], &numbers[f])) {
-        throw error(line_number, std::string(kFieldNames[f]) + " '" +
-                                     std::string(fields[f]) +
-                                     "' is not a finite number");
+  VerifyInputs in;
+  if (!fs::is_directory(args.input, ec)) {
+    for (const auto& [name, value] :
+         {std::pair{"--graph", &args.graph}, std::pair{"--walk", &args.walk}}) {
+      if (value->empty()) {
+        throw InputError(std::string(name) +
+                         ": required with a config or mesh file such as " +
+                         args.input +
+                         " (or give a plan folder: coverwalk verify DIR)");
       }
     }
-    if (rows == 0) {
-      if (arc != -1) {
-        throw error(line_number, "the first row (the depot) has arc " +
-                                     std::to_string(arc) + ", expected -1");
+    return VerifyInputs{args.input, args.graph, args.walk};
+  }
+  const fs::path dir(args.input);
+  in.config = (dir / "config.yaml").string();
+  if (!fs::exists(in.config, ec)) {
+    throw InputError(args.input +
+                     ": a plan folder without config.yaml (plan writes it); "
+                     "give the config it was planned with: "
+                     "coverwalk verify CONFIG --graph " +
+                     (dir / "graph.cwg").string() + " --walk " +
+                     (dir / "walk.csv").string());
+  }
+  in.graph = args.graph.empty() ? (dir / "graph.cwg").string() : args.graph;
+  in.walk = args.walk;
+  if (in.walk.empty()) {
+    for (const char* name : {"walk_exact.csv", "walk.csv"}) {
+      if (fs::exists(dir / name, ec)) {
+        in.walk = (dir / name).string();
+        break;
       }
-    } else {
-      if (arc < 0) {
-        throw error(line_number, "arc " + std::to_string(arc) +
-                                     " is negative (only the first row, the "
-                                     "depot, has arc -1)");
-      }
-      walk.arcs.push_back(static_cast<int32_t>(arc));
     }
-    walk.cost = numbers[7];
-    ++rows;
   }
-  if (in.bad()) throw error(line_number, "read error");
-  if (!have_header) {
-    throw error(line_number + 1, "the file is empty, expected the header '" +
-                                     std::string(kWalkCsvHeader) + "'");
+  if (in.walk.empty()) {
+    throw InputError(args.input +
+                     ": no walk_exact.csv or walk.csv in the plan folder (did "
+                     "the plan find no walk?); give one with --walk");
   }
-  if (rows == 0) {
-    throw error(line_number + 1,
-                "no rows after the header, expected at least the depot row "
-                "(arc -1)");
-  }
-  return walk;
-}
-
-Walk ReadWalkCsv(const std::string& path) {
-  std::ifstream file(path);
-  if (!file) {
-    throw InputError(path +
-                     ": cannot open the walk file (it is missing or not "
-                     "readable)");
-  }
-  return ParseWalkCsv(file, path);
+  return in;
 }
 
 int RunVerify(const VerifyArgs& args, std::ostream& out) {
@@ -156,20 +75,28 @@ int RunVerify(const VerifyArgs& args, std::ostream& out) {
                      "cores)");
   }
   options.threads = args.threads;
+  const VerifyInputs in = ResolveVerifyInputs(args);
 
   // Cheap inputs first, so that a bad path fails before the scene is built.
-  const Walk walk = ReadWalkCsv(args.walk);
-  const CoverageGraph graph = LoadCoverageGraph(args.graph);
+  const std::vector<WalkWaypoint> rows = ReadWalkCsv(in.walk);
+  const CoverageGraph graph = LoadCoverageGraph(in.graph);
 
   // The problem exactly as build-graph builds it.
   const ExperimentConfig config =
-      LoadExperimentConfig(args.config, args.overrides);
+      LoadExperimentInput(in.config, args.overrides);
   BuiltScene built = BuildScene(config);
   const std::unique_ptr<InspectionProblem> problem =
       MakeInspectionProblem(config, std::move(built));
 
-  const WalkVerifyResult result = VerifyWalk(*problem, graph, walk, options);
-  out << (args.quiet ? result.BriefReport() + "\n" : result.FullReport());
+  const WalkVerifyResult result =
+      VerifyWaypoints(*problem, graph, rows, options);
+  if (args.quiet) {
+    out << result.BriefReport() << "\n";
+  } else {
+    out << "verify: walk " << in.walk << " on graph " << in.graph << " (config "
+        << in.config << ")\n"
+        << result.FullReport();
+  }
   out.flush();
   return result.verified() ? kExitOk : kExitVerificationFailed;
 }
@@ -178,18 +105,20 @@ void RegisterVerifyCommand(CLI::App& app, CommandAction* action) {
   auto args = std::make_shared<VerifyArgs>();
   CLI::App* sub = app.add_subcommand(
       "verify",
-      "Re-simulate a walk written by solve against its config's sonar and "
-      "motion models (exit 0: verified, 3: failed a check)");
-  sub->add_option("config", args->config,
-                  "Experiment config (.yaml) the graph was built from")
+      "Check a walk CSV written by solve or plan against its graph and "
+      "re-simulate it with its config's sonar and motion models (exit 0: "
+      "verified, 3: failed a check)");
+  sub->add_option("input", args->input,
+                  "Plan folder (reads DIR/config.yaml, DIR/graph.cwg and "
+                  "DIR/walk_exact.csv, else DIR/walk.csv), or the config "
+                  "(.yaml) or mesh file the graph was built from")
       ->required();
   sub->add_option("-g,--graph", args->graph,
-                  "Coverage graph (.cwg) written by build-graph")
-      ->required();
+                  "Coverage graph (.cwg) written by build-graph or plan "
+                  "(default for a plan folder: DIR/graph.cwg)");
   sub->add_option("-w,--walk", args->walk,
-                  "Walk CSV written by solve (walk_exact.csv, "
-                  "walk_approx.csv)")
-      ->required();
+                  "Walk CSV written by solve or plan (walk_exact.csv, "
+                  "walk_approx.csv, walk.csv)");
   sub->add_option("--set", args->overrides,
                   "Override a config key as given to build-graph, e.g. --set "
                   "structure.spacing=0.5 (repeatable)");

@@ -1,10 +1,16 @@
-// `coverwalk verify <config.yaml> --graph G.cwg --walk WALK.csv
-//  [--set key=value ...] [--threads N] [--quiet]`: rebuilds the config's
-// InspectionProblem exactly as build-graph does (same config reader, same
-// --set overrides, same BuildScene), loads the coverage graph, reads a walk
-// written by `solve` (WalkCsv in solve_command.h) and re-simulates it with
-// VerifyWalk (walk_verifier.h). Prints the verifier's FullReport (--quiet:
-// its one-line BriefReport).
+// `coverwalk verify DIR | <config.yaml | mesh file> [--graph G.cwg]
+//  [--walk WALK.csv] [--set key=value ...] [--threads N] [--quiet]`:
+// rebuilds the InspectionProblem exactly as build-graph does (same
+// LoadExperimentInput, same --set overrides, same BuildScene), loads the
+// coverage graph, reads a walk CSV written by `solve` or `plan`
+// (walk_csv.h) and hands its rows to VerifyWaypoints (walk_verifier.h):
+// every row is checked against the graph within the stated tolerances, and
+// what the rows say is re-simulated. DIR is a plan folder: its config.yaml
+// (the resolved config plan ran), graph.cwg and walk_exact.csv (walk.csv
+// when there is no exact walk) are the defaults, --graph and --walk replace
+// them; with a config or mesh file, --graph and --walk are required. Prints
+// the files it verifies and the verifier's FullReport (--quiet: its
+// one-line BriefReport only).
 //
 // Exit codes (command.h): 0 when the walk is verified, kExitVerificationFailed
 // (3) when everything ran but the walk failed a check (the report lists the
@@ -17,7 +23,6 @@
 #include <vector>
 
 #include "experiments/command.h"
-#include "solvers/walk.h"
 
 namespace CLI {
 class App;
@@ -26,9 +31,10 @@ class App;
 namespace coverwalk {
 
 struct VerifyArgs {
-  std::string config;
-  std::string graph;                   // .cwg written by build-graph
-  std::string walk;                    // walk CSV written by solve
+  std::string input;                   // plan folder, config or mesh file
+  std::string graph;                   // .cwg (build-graph, plan); optional
+                                       // for a plan folder
+  std::string walk;                    // walk CSV (solve, plan); ditto
   std::vector<std::string> overrides;  // --set key=value, as for build-graph
   int threads = 0;                     // verifier threads, 0 = all cores
   bool quiet = false;                  // one-line report only
@@ -36,25 +42,19 @@ struct VerifyArgs {
 
 void RegisterVerifyCommand(CLI::App& app, CommandAction* action);
 
+// The three files verify reads.
+struct VerifyInputs {
+  std::string config;  // config (.yaml) or mesh file
+  std::string graph;
+  std::string walk;
+};
+// For a plan folder, its files (see the header comment) unless --graph /
+// --walk are given; otherwise args.input, --graph and --walk. InputError
+// naming what is missing (the input itself, a plan folder's config.yaml or
+// walk, --graph or --walk for a config) and what would be accepted.
+VerifyInputs ResolveVerifyInputs(const VerifyArgs& args);
+
 // Returns kExitOk or kExitVerificationFailed; InputError for bad input.
 int RunVerify(const VerifyArgs& args, std::ostream& out);
-
-// Reads the walk CSV of WalkCsv (solve_command.h):
-//   step,arc,x,y,z,yaw_deg,pitch_deg,length_m
-// The header must be exactly that line; then row 0 with arc -1, then one row
-// per walk arc with its id (>= 0). Every row has 8 fields: step and arc
-// integers, the others finite numbers. The walk's arcs are the arc ids of
-// rows 1.., in file order; walk.cost is the length_m of the last row (the
-// cumulative cost the solver reported; 0 with row 0 alone), so that
-// VerifyWalk checks the reported cost against the re-measured length. The
-// step, position and angle columns are informational and not checked
-// against the graph (VerifyWalk judges the arcs only); in particular a
-// missing row is a broken chain for the verifier to report, not a CSV
-// error. Blank lines are ignored; a trailing '\r' is stripped.
-//
-// InputError "<source>, line <L>: <what was found and what was expected>"
-// for a malformed file; "<path>: cannot open ..." for a missing one.
-Walk ReadWalkCsv(const std::string& path);
-Walk ParseWalkCsv(std::istream& in, const std::string& source_name);
 
 }  // namespace coverwalk

@@ -514,6 +514,9 @@ TEST(Sweep, BadSweepFilesAreRejectedNamingTheKey) {
   EXPECT_TRUE(Contains(error("parameters: {seed: [1]}\n"), "config: missing"));
   EXPECT_TRUE(Contains(error("config: " + config + "\nparams: {}\n"),
                        "params: unknown key"));
+  EXPECT_TRUE(Contains(error("config: " + config + "\nparamters: {}\n"),
+                       "paramters: unknown key; did you mean 'parameters'? "
+                       "(accepted: config, parameters, plan_args)"));
   EXPECT_TRUE(Contains(error("config: " + config + "\nparameters: {k: 3}\n"),
                        "parameters.k: expected a non-empty list"));
   EXPECT_TRUE(
@@ -522,6 +525,20 @@ TEST(Sweep, BadSweepFilesAreRejectedNamingTheKey) {
   EXPECT_TRUE(Contains(error("config: " + config + "\nplan_args: [--out=x]\n"),
                        "plan_args: --out is set by the sweep"));
   EXPECT_TRUE(Contains(error("config: nowhere.yaml\n"), "does not exist"));
+}
+
+TEST(Sweep, AMeshFileConfigIsCheckedLikeAConfig) {
+  TempDir dir;
+  const std::string mesh = Source("tests/data/cube.off");
+  const SweepSpec good = ReadSweepSpec(dir.Write(
+      "good.yaml", "config: " + mesh + "\nparameters:\n  planner.k: [5, 6]\n"));
+  EXPECT_NO_THROW(ValidateSweepCells(good, SweepCells(good)));
+  const SweepSpec bad = ReadSweepSpec(dir.Write(
+      "bad.yaml", "config: " + mesh + "\nparameters:\n  planner.kk: [5]\n"));
+  const std::string error =
+      ErrorOf([&] { ValidateSweepCells(bad, SweepCells(bad)); });
+  EXPECT_TRUE(Contains(error, "planner.kk: unknown key; did you mean 'k'?"))
+      << error;
 }
 
 TEST(Sweep, UnknownConfigKeyExitsWith2BeforeRunningAnything) {
