@@ -298,6 +298,43 @@ TEST(RayCaster, BatchEqualsSingleForRandomSegments) {
   EXPECT_LT(occluded, 4000);
 }
 
+// Fills the stack below the caller's frame with 1e30, so that whatever a
+// callee leaves uninitialised there reads as a ray that Embree traces
+// (0 <= tnear <= tfar) and rejects (its origin is beyond Embree's 1.8e18
+// limit), rather than as harmless leftovers.
+__attribute__((noinline)) void PoisonStack() {
+  volatile float junk[16384];
+  for (size_t i = 0; i < 16384; ++i) {
+    junk[i] = 1e30f;
+  }
+  (void)junk[0];
+}
+
+// A batch that does not fill its last packet leaves lanes unused. Embree
+// builds without native 16-wide packets (AVX2 machines) trace rtcOccluded16
+// through the ray-stream filter, which ignores the valid mask and traces
+// every lane with tnear <= tfar: the unused lanes must hold a valid ray
+// (Debian's Embree asserts on an invalid one and aborts).
+TEST(RayCaster, BatchOfFewerSegmentsThanAPacketGivesTheSingleAnswers) {
+  const RayCaster rays(Plate(2.0, 0.0));
+  for (const size_t n : {1, 2, 7, 9, 15, 17}) {
+    std::vector<Vec3> from, to;
+    for (size_t i = 0; i < n; ++i) {
+      const double x = 0.05 * static_cast<double>(i) - 0.4;
+      from.push_back(Vec3(x, 0.1, i % 2 == 0 ? 1.0 : 0.5));
+      to.push_back(Vec3(x, 0.1, -1.0));
+    }
+    from.push_back(Vec3(5, 5, 1));  // beside the plate
+    to.push_back(Vec3(5, 5, -1));
+    std::vector<uint8_t> batch(from.size(), 7);
+    PoisonStack();
+    rays.OccludedBatch(from, to, batch);
+    for (size_t i = 0; i < from.size(); ++i) {
+      EXPECT_EQ(batch[i], i < n ? 1 : 0) << n << " segments, segment " << i;
+    }
+  }
+}
+
 TEST(RayCaster, ConcurrentQueriesGiveTheSameAnswers) {
   const RayCaster rays(UvSphere(5.0));
   std::mt19937 rng(7);
