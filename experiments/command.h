@@ -13,6 +13,11 @@
 //      walk that fails a check (the report on stdout names the problems).
 //      Distinct from 1 and 2 so that scripts can tell "bad walk" from "bad
 //      input" and from a crash.
+//   4  `sweep` ran but the sweep is incomplete: some cells failed (each one's
+//      error.txt says why) or, with --merge, are missing from every folder
+//      given; the reports are written all the same (results.csv gives each
+//      cell's status). Distinct from 1 so that a script or a dependent
+//      cluster job can tell "some cells need a rerun" from a crash.
 #pragma once
 
 #include <functional>
@@ -24,6 +29,7 @@ enum ExitCode : int {
   kExitFailure = 1,
   kExitBadInput = 2,
   kExitVerificationFailed = 3,
+  kExitSweepIncomplete = 4,
 };
 
 // Runs the chosen verb and returns its exit code. Throws InputError for bad

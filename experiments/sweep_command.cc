@@ -824,7 +824,7 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
   } else {
     WriteReportsAndCount(args.out, spec, cells, out);
   }
-  return failed > 0 ? kExitFailure : kExitOk;
+  return failed > 0 ? kExitSweepIncomplete : kExitOk;
 }
 
 void RegisterSweepCommand(CLI::App& app, CommandAction* action) {

@@ -53,8 +53,10 @@
 // can share one DIR; `--merge` afterwards writes the reports. --list prints
 // the (selected) cells, "<id> <key=value> ...", and exits.
 //
-// Exit codes: 0 when every selected cell is done (--merge, --list: 0), 1
-// when some cell failed (see results.csv / error.txt), 2 for bad input.
+// Exit codes (command.h): 0 when every selected cell is done (--merge,
+// --list: 0), 4 (kExitSweepIncomplete) when some cell failed (see
+// results.csv / error.txt), 2 for bad input, 1 for an unexpected failure
+// (e.g. the plan binary cannot be started).
 #pragma once
 
 #include <iosfwd>

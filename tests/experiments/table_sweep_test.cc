@@ -649,7 +649,7 @@ std::string WriteFakePlan(const TempDir& dir) {
   return path;
 }
 
-TEST(Sweep, AFailedCellIsRecordedAndDoesNotStopTheOthers) {
+TEST(Sweep, AFailedCellIsRecordedDoesNotStopTheOthersAndExitsWith4) {
   TempDir dir;
   const std::string file = WriteSweep(dir, "  planner.k: [5, 10, 20]\n");
   SweepArgs args;
@@ -660,7 +660,9 @@ TEST(Sweep, AFailedCellIsRecordedAndDoesNotStopTheOthers) {
   args.binary = WriteFakePlan(dir);
   std::ostringstream out;
   std::ostringstream err;
-  EXPECT_EQ(RunSweep(args, out, err), 1) << out.str() << err.str();
+  // 4, "some cells failed", not 1 (an unexpected failure).
+  EXPECT_EQ(RunSweep(args, out, err), 4) << out.str() << err.str();
+  EXPECT_EQ(kExitSweepIncomplete, 4);
   const fs::path cells = dir.path() / "out" / "cells";
   EXPECT_TRUE(fs::exists(cells / "000" / "summary.json"));
   EXPECT_TRUE(fs::exists(cells / "002" / "summary.json"));
@@ -676,7 +678,7 @@ TEST(Sweep, AFailedCellIsRecordedAndDoesNotStopTheOthers) {
   EXPECT_EQ(rows[1].at("error"), "exit code 2: error: k=10 is not allowed");
   EXPECT_EQ(rows[2].at("status"), "ok");
   // A rerun runs the failed cell only.
-  EXPECT_EQ(RunSweep(args, out, err), 1);
+  EXPECT_EQ(RunSweep(args, out, err), 4);
   EXPECT_EQ(ReadAll(cells / "000" / "runs.txt"), "run\n");
   EXPECT_EQ(ReadAll(cells / "001" / "runs.txt"), "run\nrun\n");
   EXPECT_EQ(CountOccurrences(ReadAll(cells / "001" / "log.txt"),
