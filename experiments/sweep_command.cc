@@ -725,6 +725,9 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
   }
 
   if (args.list) {
+    // As a run does (every cell, not only the shard's): --list is how a
+    // sweep is checked before it is submitted.
+    ValidateSweepCells(spec, cells);
     for (const SweepCell* c : selected) {
       out << c->id << " " << CellOverrides(*c) << "\n";
     }

@@ -50,8 +50,9 @@
 //
 // --shard i/N selects the cells with index % N == i, so that N machines (a
 // Slurm job array, GNU parallel; see experiments/slurm/sweep_array.sbatch)
-// can share one DIR; `--merge` afterwards writes the reports. --list prints
-// the (selected) cells, "<id> <key=value> ...", and exits.
+// can share one DIR; `--merge` afterwards writes the reports. --list checks
+// every cell's overrides as a run does (exit 2 naming the cell and the key),
+// then prints the (selected) cells, "<id> <key=value> ...", and exits.
 //
 // Exit codes (command.h): 0 when every selected cell is done (--merge,
 // --list: 0), 4 (kExitSweepIncomplete) when some cell failed (see

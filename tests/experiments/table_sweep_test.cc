@@ -544,6 +544,29 @@ TEST(Sweep, UnknownConfigKeyExitsWith2BeforeRunningAnything) {
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
 }
 
+TEST(Sweep, ListChecksEveryCellAsARunDoesAndExitsWith2OnABadKeyOrValue) {
+  TempDir dir;
+  const std::string values = WriteSweep(dir, "  planner.k: [5, -1]\n");
+  const RunResult bad = Coverwalk("sweep " + ShellQuote(values) + " --list");
+  EXPECT_EQ(bad.exit_code, 2) << Describe(bad);
+  EXPECT_TRUE(Contains(bad.err, "cell 001 (planner.k=-1)")) << Describe(bad);
+  EXPECT_EQ(bad.out, "") << "no cell is listed when one is bad";
+  // Every cell, as a run checks them, not only the shard's: cell 001 is in
+  // shard 1/2, not 0/2.
+  const RunResult shard =
+      Coverwalk("sweep " + ShellQuote(values) + " --list --shard 0/2");
+  EXPECT_EQ(shard.exit_code, 2) << Describe(shard);
+  EXPECT_TRUE(Contains(shard.err, "cell 001 (planner.k=-1)"))
+      << Describe(shard);
+  const std::string keys =
+      WriteSweep(dir, "  planner.kk: [5]\n", "keys.yaml");
+  const RunResult key = Coverwalk("sweep " + ShellQuote(keys) + " --list");
+  EXPECT_EQ(key.exit_code, 2) << Describe(key);
+  EXPECT_TRUE(Contains(key.err, "cell 000 (planner.kk=5)")) << Describe(key);
+  EXPECT_TRUE(Contains(key.err, "planner.kk")) << Describe(key);
+  EXPECT_EQ(key.out, "");
+}
+
 TEST(Sweep, MergeReportsEveryCellFromItsFiles) {
   TempDir dir;
   const std::string file =
