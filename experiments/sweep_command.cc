@@ -198,24 +198,33 @@ std::string SweepChange(const JsonValue& recorded, const SweepSpec& spec) {
   return "";
 }
 
+// Checks that DIR/sweep.json (which exists) describes `spec`; `remedy` ends
+// the message when it does not.
+void CheckSweepRecord(const std::string& dir, const SweepSpec& spec,
+                      const std::string& remedy) {
+  const std::string path = (fs::path(dir) / "sweep.json").string();
+  const JsonValue recorded = ReadJsonFile(path);
+  const JsonValue* format = recorded.Find("format");
+  if (format == nullptr || !format->is_string() ||
+      format->AsString() != kSweepFormat) {
+    throw InputError(path + ": not a sweep record (\"format\" is not \"" +
+                     std::string(kSweepFormat) + "\")");
+  }
+  const std::string change = SweepChange(recorded, spec);
+  if (!change.empty()) {
+    throw InputError(spec.path + ": the sweep differs from the one " + dir +
+                     " was started with (" + path + "): " + change + "; " +
+                     remedy);
+  }
+}
+
 // Writes DIR/sweep.json, or checks that the one there describes `spec`.
 void RecordOrCheckSweep(const std::string& out, const SweepSpec& spec,
                         const std::vector<SweepCell>& cells) {
   const std::string path = (fs::path(out) / "sweep.json").string();
   if (fs::exists(path)) {
-    const JsonValue recorded = ReadJsonFile(path);
-    const JsonValue* format = recorded.Find("format");
-    if (format == nullptr || !format->is_string() ||
-        format->AsString() != kSweepFormat) {
-      throw InputError(path + ": not a sweep record (\"format\" is not \"" +
-                       std::string(kSweepFormat) + "\")");
-    }
-    const std::string change = SweepChange(recorded, spec);
-    if (!change.empty()) {
-      throw InputError(spec.path + ": the sweep differs from the one " + out +
-                       " was started with (" + path + "): " + change +
-                       "; use a new --out folder or restore the sweep file");
-    }
+    CheckSweepRecord(out, spec,
+                     "use a new --out folder or restore the sweep file");
     return;
   }
   EnsureDirectory(out);
@@ -475,6 +484,76 @@ std::vector<CellOutcome> WriteReports(const std::string& out,
   return outcomes;
 }
 
+bool CellDone(const std::string& dir) {
+  return fs::exists(fs::path(dir) / "summary.json");
+}
+
+// --merge DIR...: copies into OUT/cells/ every cell that is not done there
+// from the first of `from` where it is done, else, when OUT has no error.txt
+// for it, from the first where it failed (so that its error reaches
+// results.csv). Each folder must be a sweep folder of the same sweep; OUT
+// itself among them is skipped. A cell is copied under a temporary name and
+// renamed, so OUT never holds half a cell that looks done.
+void GatherCells(const std::vector<std::string>& from, const std::string& out,
+                 const SweepSpec& spec, const std::vector<SweepCell>& cells,
+                 std::ostream* log) {
+  std::vector<std::string> sources;
+  for (const std::string& dir : from) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+      throw InputError("--merge: " + dir +
+                       ": no such folder (expected the --out folder of a "
+                       "shard: coverwalk sweep SWEEP --out DIR --shard i/N)");
+    }
+    if (fs::equivalent(dir, out)) continue;
+    if (!fs::exists(fs::path(dir) / "sweep.json")) {
+      throw InputError("--merge: " + dir +
+                       ": not a sweep folder (no sweep.json; expected the "
+                       "--out folder of a shard of " +
+                       spec.path + ")");
+    }
+    CheckSweepRecord(dir, spec,
+                     "merge only folders of the same sweep (--merge " + dir +
+                         ")");
+    sources.push_back(dir);
+  }
+  std::vector<size_t> copied(sources.size(), 0);
+  for (const SweepCell& c : cells) {
+    const std::string target = CellDir(out, c);
+    if (CellDone(target)) continue;
+    std::optional<size_t> done_in, failed_in;
+    for (size_t k = 0; k < sources.size() && !done_in; ++k) {
+      const std::string dir = CellDir(sources[k], c);
+      if (CellDone(dir)) {
+        done_in = k;
+      } else if (!failed_in && fs::exists(fs::path(dir) / "error.txt")) {
+        failed_in = k;
+      }
+    }
+    std::optional<size_t> source = done_in;
+    if (!source && failed_in && !fs::exists(fs::path(target) / "error.txt")) {
+      source = failed_in;
+    }
+    if (!source) continue;
+    const fs::path temporary =
+        fs::path(out) / "cells" / ("." + c.id + ".merging");
+    fs::remove_all(temporary);
+    fs::create_directories(temporary.parent_path());
+    fs::copy(CellDir(sources[*source], c), temporary,
+             fs::copy_options::recursive);
+    fs::remove_all(target);
+    fs::rename(temporary, target);
+    ++copied[*source];
+  }
+  if (log != nullptr) {
+    for (size_t k = 0; k < sources.size(); ++k) {
+      *log << "sweep: merge: " << copied[k]
+           << (copied[k] == 1 ? " cell" : " cells") << " from " << sources[k]
+           << std::endl;
+    }
+  }
+}
+
 // "i/N" -> (i, N).
 std::pair<size_t, size_t> ParseShard(const std::string& text) {
   const size_t slash = text.find('/');
@@ -688,16 +767,18 @@ std::vector<std::string> PlanArguments(const SweepSpec& spec,
 namespace {
 
 // Writes results.csv and the summaries, then the line that counts the
-// cells by status.
-void WriteReportsAndCount(const std::string& dir, const SweepSpec& spec,
-                          const std::vector<SweepCell>& cells,
-                          std::ostream& out) {
+// cells by status. Returns kExitOk when every cell is ok, else
+// kExitSweepIncomplete.
+int WriteReportsAndCount(const std::string& dir, const SweepSpec& spec,
+                         const std::vector<SweepCell>& cells,
+                         std::ostream& out) {
   const std::vector<CellOutcome> outcomes = WriteReports(dir, spec, cells);
   size_t counts[3] = {0, 0, 0};
   for (const CellOutcome& o : outcomes) ++counts[static_cast<int>(o.status)];
   out << "sweep: " << cells.size() << " cells: " << counts[0] << " ok, "
       << counts[1] << " failed, " << counts[2] << " missing; "
       << (fs::path(dir) / "results.csv").string() << "\n";
+  return counts[0] == cells.size() ? kExitOk : kExitSweepIncomplete;
 }
 
 }  // namespace
@@ -706,6 +787,9 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
   if (args.jobs < 1) {
     throw InputError("--jobs: " + std::to_string(args.jobs) +
                      " is out of range (accepted: 1 or more)");
+  }
+  if (!args.merge && !args.merge_from.empty()) {
+    throw InputError("shard folders to gather are given with --merge DIR...");
   }
   if (args.merge && !args.shard.empty()) {
     throw InputError("--merge gathers every cell: it takes no --shard");
@@ -737,8 +821,9 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
 
   if (args.merge) {
     RecordOrCheckSweep(args.out, spec, cells);
-    WriteReportsAndCount(args.out, spec, cells, out);
-    return kExitOk;
+    GatherCells(args.merge_from, args.out, spec, cells,
+                args.quiet ? nullptr : &err);
+    return WriteReportsAndCount(args.out, spec, cells, out);
   }
 
   // Everything is checked before anything runs.
@@ -825,7 +910,7 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
            "reports with: coverwalk sweep "
         << args.sweep_file << " --out " << args.out << " --merge\n";
   } else {
-    WriteReportsAndCount(args.out, spec, cells, out);
+    (void)WriteReportsAndCount(args.out, spec, cells, out);
   }
   return failed > 0 ? kExitSweepIncomplete : kExitOk;
 }
@@ -845,11 +930,20 @@ void RegisterSweepCommand(CLI::App& app, CommandAction* action) {
   sub->add_option("-j,--jobs", args->jobs, "Cells run at once (default 1)");
   sub->add_flag("--list", args->list, "Print the cells and exit");
   sub->add_option("--shard", args->shard,
-                  "Run only the cells with index % N == i (i/N)");
-  sub->add_flag("--merge", args->merge,
-                "Run nothing: gather the cells' summaries into the reports");
+                  "Run only the cells with index % N == i (i/N, 0-based: "
+                  "0 <= i < N)");
+  CLI::Option* merge =
+      sub->add_option("--merge", args->merge_from,
+                      "Run nothing: gather the cells of --out and of each "
+                      "shard folder DIR into --out and write the reports "
+                      "(exit 4 while cells are missing or failed)")
+          ->expected(0, CLI::detail::expected_max_vector_size)
+          ->type_name("[DIR...]");
   sub->add_flag("-q,--quiet", args->quiet, "No progress lines on stderr");
-  sub->callback([args, action] {
+  sub->callback([args, action, merge] {
+    // A bare --merge gives one empty value.
+    args->merge = merge->count() > 0;
+    std::erase(args->merge_from, std::string());
     *action = [args] { return RunSweep(*args, std::cout, std::cerr); };
   });
 }

@@ -1,6 +1,6 @@
 // `coverwalk sweep <sweep.yaml> --out DIR [--jobs N] [--list] [--shard i/N]
-//  [--merge] [--quiet]`: a parameter sweep of `coverwalk plan`, resumable and
-// shardable over machines.
+//  [--merge [SHARD_DIR ...]] [--quiet]`: a parameter sweep of `coverwalk
+// plan`, resumable and shardable over machines.
 //
 // The sweep file (YAML; unknown top-level keys are errors):
 //
@@ -37,7 +37,14 @@
 //
 // After running (not for a shard: shards would race on the reports) and with
 // --merge (which runs nothing), the reports are written from the cells'
-// files:
+// files in DIR. `--merge SHARD_DIR ...` first copies into DIR/cells/ each
+// cell that is not done in DIR from the first SHARD_DIR where it is done
+// (else, when DIR has no error.txt for it, from the first where it failed),
+// for shards run into separate folders; each SHARD_DIR must hold a
+// sweep.json of the same sweep (exit 2 otherwise). A merge exits 4 while
+// cells are missing or failed, 0 when every cell is ok.
+//
+// The reports:
 //   DIR/results.csv  one row per cell:
 //     id,<parameters...>,status,error,name,graph_nodes,graph_edges,
 //     seconds_to_95,seconds_to_100,approx_cost,exact_cost,exact_gap,
@@ -48,16 +55,18 @@
 //     ok cells (the seeds) of approx_cost, exact_cost, total_seconds.
 // Every file is written atomically.
 //
-// --shard i/N selects the cells with index % N == i, so that N machines (a
-// Slurm job array, GNU parallel; see experiments/slurm/sweep_array.sbatch)
-// can share one DIR; `--merge` afterwards writes the reports. --list checks
+// --shard i/N (0-based: 0 <= i < N) selects the cells with index % N == i,
+// so that N machines (a Slurm job array, GNU parallel; see
+// experiments/slurm/sweep_array.sbatch) can share one DIR, or run into N
+// folders; `--merge` afterwards writes the reports. --list checks
 // every cell's overrides as a run does (exit 2 naming the cell and the key),
 // then prints the (selected) cells, "<id> <key=value> ...", and exits.
 //
-// Exit codes (command.h): 0 when every selected cell is done (--merge,
-// --list: 0), 4 (kExitSweepIncomplete) when some cell failed (see
-// results.csv / error.txt), 2 for bad input, 1 for an unexpected failure
-// (e.g. the plan binary cannot be started).
+// Exit codes (command.h): 0 when every selected cell is done (--list: 0;
+// --merge: every cell of the sweep), 4 (kExitSweepIncomplete) when some cell
+// failed or, at --merge, is missing (see results.csv / error.txt), 2 for bad
+// input, 1 for an unexpected failure (e.g. the plan binary cannot be
+// started).
 #pragma once
 
 #include <iosfwd>
@@ -122,6 +131,9 @@ struct SweepArgs {
   std::string shard;   // "i/N", empty: all cells
   bool list = false;   // print the cells and exit
   bool merge = false;  // write the reports from the cells' files, run nothing
+  // With merge: shard folders (each the --out of `--shard i/N`) whose cells
+  // are copied into `out` first (see --merge DIR... above).
+  std::vector<std::string> merge_from;
   bool quiet = false;  // no progress lines on stderr
   // The binary to run `plan` with; empty: /proc/self/exe.
   std::string binary;

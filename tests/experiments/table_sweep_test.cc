@@ -587,7 +587,8 @@ TEST(Sweep, MergeReportsEveryCellFromItsFiles) {
             "exit code 1\nlast lines of log.txt:\nsomething, broke\n");
   const RunResult run = Coverwalk("sweep " + ShellQuote(file) + " --out " +
                                   ShellQuote(out.string()) + " --merge");
-  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  // The reports are written, and the exit code says they are incomplete.
+  ASSERT_EQ(run.exit_code, 4) << Describe(run);
   EXPECT_TRUE(Contains(run.out, "6 cells: 4 ok, 1 failed, 1 missing"))
       << Describe(run);
   const auto rows = ReadCsv(out / "results.csv");
@@ -626,10 +627,11 @@ TEST(Sweep, AChangedSweepFileIsDetectedNamingTheChange) {
   TempDir dir;
   const std::string out = dir.File("out");
   const std::string file = WriteSweep(dir, "  planner.k: [5, 10]\n");
+  // Records the sweep (both cells missing: exit 4).
   ASSERT_EQ(
       Coverwalk("sweep " + ShellQuote(file) + " --out " + ShellQuote(out) + " --merge")
           .exit_code,
-      0);
+      4);
   WriteSweep(dir, "  planner.k: [5, 10, 20]\n");
   RunResult run =
       Coverwalk("sweep " + ShellQuote(file) + " --out " + ShellQuote(out) + " --merge");
@@ -708,6 +710,115 @@ TEST(Sweep, AFailedCellIsRecordedDoesNotStopTheOthersAndExitsWith4) {
                              "# coverwalk sweep: attempt"),
             2u);
   EXPECT_EQ(ReadAll(cells / "002" / "runs.txt"), "run\n");
+}
+
+// Runs shard `shard` of `file` into `out` with the fake plan; returns the
+// exit code.
+int RunShard(const std::string& file, const std::string& out,
+             const std::string& shard, const std::string& binary) {
+  SweepArgs args;
+  args.sweep_file = file;
+  args.out = out;
+  args.shard = shard;
+  args.quiet = true;
+  args.binary = binary;
+  std::ostringstream stdout_text, stderr_text;
+  return RunSweep(args, stdout_text, stderr_text);
+}
+
+TEST(Sweep, MergeGathersShardFoldersIntoOutAndExitsWith4UntilNoCellIsMissing) {
+  TempDir dir;
+  // Cells 000 (k=5), 001 (k=10, fails), 002 (k=20), 003 (k=30).
+  const std::string file =
+      WriteSweep(dir, "  planner.k: [5, 10, 20, 30]\n");
+  const std::string plan = WriteFakePlan(dir);
+  const std::string a = dir.File("shard0");
+  const std::string b = dir.File("shard1");
+  ASSERT_EQ(RunShard(file, a, "0/2", plan), 0);  // 000, 002
+  ASSERT_EQ(RunShard(file, b, "1/2", plan), 4);  // 001 failed, 003
+  const std::string merged = dir.File("merged");
+  const std::string merge = "sweep " + ShellQuote(file) + " --out " +
+                            ShellQuote(merged) + " --quiet --merge ";
+
+  // One shard's folder: the other shard's cells are missing, exit 4.
+  RunResult run = Coverwalk(merge + ShellQuote(a));
+  EXPECT_EQ(run.exit_code, 4) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "4 cells: 2 ok, 0 failed, 2 missing"))
+      << Describe(run);
+
+  // Both: every cell is there, the failed one with its error; still 4.
+  run = Coverwalk(merge + ShellQuote(a) + " " + ShellQuote(b));
+  EXPECT_EQ(run.exit_code, 4) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "4 cells: 3 ok, 1 failed, 0 missing"))
+      << Describe(run);
+  auto rows = ReadCsv(fs::path(merged) / "results.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[1].at("status"), "failed");
+  EXPECT_EQ(rows[1].at("error"), "exit code 2: error: k=10 is not allowed");
+  for (const char* id : {"000", "002", "003"}) {
+    EXPECT_TRUE(fs::exists(fs::path(merged) / "cells" / id / "summary.json"))
+        << id;
+  }
+
+  // The failed cell rerun into its shard's folder; merged again (the folder
+  // gathered into may be named among the sources): 0.
+  {
+    SweepArgs args;
+    args.sweep_file = file;
+    args.out = b;
+    args.shard = "1/2";
+    args.quiet = true;
+    // Succeeds for every k.
+    args.binary = dir.Write("ok_plan.sh",
+                            "#!/bin/sh\nwhile [ $# -gt 0 ]; do\n  [ \"$1\" = "
+                            "--out ] && out=\"$2\"\n  shift\ndone\ncat > "
+                            "\"$out/summary.json\" <<'EOF'\n" +
+                                SummaryJson(FakeRun{}) + "EOF\n");
+    fs::permissions(args.binary, fs::perms::owner_all);
+    std::ostringstream o, e;
+    ASSERT_EQ(RunSweep(args, o, e), 0) << o.str() << e.str();
+  }
+  run = Coverwalk(merge + ShellQuote(merged) + " " + ShellQuote(a) + " " +
+                  ShellQuote(b));
+  EXPECT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "4 cells: 4 ok, 0 failed, 0 missing"))
+      << Describe(run);
+  rows = ReadCsv(fs::path(merged) / "results.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[1].at("status"), "ok");
+  // No temporary folders are left behind.
+  size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(merged) / "cells")) {
+    EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
+    ++entries;
+  }
+  EXPECT_EQ(entries, 4u);
+}
+
+TEST(Sweep, MergeRejectsAFolderThatIsNotAShardOfTheSameSweep) {
+  TempDir dir;
+  const std::string file = WriteSweep(dir, "  planner.k: [5, 10]\n");
+  const std::string other =
+      WriteSweep(dir, "  planner.k: [5, 20]\n", "other.yaml");
+  const std::string plan = WriteFakePlan(dir);
+  ASSERT_EQ(RunShard(other, dir.File("other"), "0/2", plan), 0);
+  const std::string merge = "sweep " + ShellQuote(file) + " --out " +
+                            ShellQuote(dir.File("merged")) + " --merge ";
+  RunResult run = Coverwalk(merge + ShellQuote(dir.File("other")));
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "parameter planner.k had values [5, 20], now "
+                                "[5, 10]"))
+      << Describe(run);
+  run = Coverwalk(merge + ShellQuote(dir.File("nowhere")));
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "--merge: " + dir.File("nowhere") +
+                                    ": no such folder"))
+      << Describe(run);
+  fs::create_directories(dir.path() / "plain");
+  run = Coverwalk(merge + ShellQuote(dir.File("plain")));
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "not a sweep folder (no sweep.json"))
+      << Describe(run);
 }
 
 // ----------------------------------------------- sweep with the real `plan`
