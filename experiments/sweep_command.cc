@@ -1,7 +1,8 @@
 #include "experiments/sweep_command.h"
 
 #include <fcntl.h>
-#include <spawn.h>
+#include <signal.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -30,8 +31,6 @@
 #include "experiments/experiment_config.h"
 #include "experiments/plan_summary.h"
 #include "experiments/result_files.h"
-
-extern char** environ;
 
 namespace coverwalk {
 namespace {
@@ -278,11 +277,182 @@ CellOutcome InspectCell(const std::string& dir) {
   return o;
 }
 
+// ------------------------------------------------------ cell processes
+//
+// Each cell's plan is a child in a process group of its own (so that plan
+// and whatever it starts, e.g. the plot script's Python, are signalled
+// together) with a parent-death signal (PR_SET_PDEATHSIG, SIGKILL), so that
+// it dies with the sweep however the sweep ends, SIGKILL included. While the
+// cells run, SIGINT, SIGTERM and SIGHUP (when not ignored) are forwarded to
+// the running cells' groups, and then the sweep dies of the signal as it
+// would have without the handler.
+
+constexpr int kForwardedSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+// The process groups of the running cells, one slot per worker (0: none),
+// for the signal handler: lock-free atomics behind an atomic pointer.
+std::atomic<std::atomic<pid_t>*> g_cell_groups{nullptr};
+std::atomic<size_t> g_cell_group_count{0};
+
+void ForwardSignalToCells(int sig) {
+  std::atomic<pid_t>* groups = g_cell_groups.load();
+  const size_t count = groups == nullptr ? 0 : g_cell_group_count.load();
+  for (size_t i = 0; i < count; ++i) {
+    const pid_t group = groups[i].load();
+    if (group > 0) kill(-group, sig);
+  }
+  // Blocked while the handler runs: delivered, with the default action, on
+  // return.
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+// Owns the slots and the handlers for the duration of a sweep's run.
+class CellGroups {
+ public:
+  explicit CellGroups(size_t workers)
+      : slots_(std::make_unique<std::atomic<pid_t>[]>(workers)) {
+    for (size_t i = 0; i < workers; ++i) slots_[i].store(0);
+    std::atomic<pid_t>* expected = nullptr;
+    // One sweep per process forwards signals (a second one in the same
+    // process, which only tests could start, keeps its slots to itself).
+    if (!g_cell_groups.compare_exchange_strong(expected, slots_.get())) {
+      return;
+    }
+    g_cell_group_count.store(workers);
+    registered_ = true;
+    for (const int sig : kForwardedSignals) {
+      struct sigaction old{};
+      if (sigaction(sig, nullptr, &old) != 0) continue;
+      // Ignored (nohup) or handled by someone else: left as it is.
+      if ((old.sa_flags & SA_SIGINFO) != 0 || old.sa_handler != SIG_DFL) {
+        continue;
+      }
+      struct sigaction forward{};
+      forward.sa_handler = ForwardSignalToCells;
+      sigemptyset(&forward.sa_mask);
+      forward.sa_flags = SA_RESTART;
+      if (sigaction(sig, &forward, nullptr) == 0) {
+        installed_.push_back({sig, old});
+      }
+    }
+  }
+  ~CellGroups() {
+    for (const auto& [sig, old] : installed_) sigaction(sig, &old, nullptr);
+    if (registered_) {
+      g_cell_group_count.store(0);
+      g_cell_groups.store(nullptr);
+    }
+  }
+  CellGroups(const CellGroups&) = delete;
+  CellGroups& operator=(const CellGroups&) = delete;
+
+  std::atomic<pid_t>& slot(size_t worker) { return slots_[worker]; }
+
+ private:
+  std::unique_ptr<std::atomic<pid_t>[]> slots_;
+  bool registered_ = false;
+  std::vector<std::pair<int, struct sigaction>> installed_;
+};
+
+// Reports errno on `error_fd` and ends the child.
+[[noreturn]] void ExecFailed(int error_fd) {
+  const int e = errno;
+  (void)!write(error_fd, &e, sizeof e);
+  _exit(127);
+}
+
+// The child's side of RunCellProcess, between fork() and exec:
+// async-signal-safe calls only (another thread may have held malloc's lock
+// at the fork). Reports a failure as its errno on `error_fd`.
+[[noreturn]] void ExecCell(const char* binary, char* const* argv,
+                           const char* log, pid_t sweep, int error_fd) {
+  setpgid(0, 0);
+  // Fires when the thread that forked ends; that thread waits for this child
+  // (RunCell), so it ends after it, or with the whole sweep.
+  if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0) ExecFailed(error_fd);
+  // The sweep died before the prctl: nobody would kill this child.
+  if (getppid() != sweep) _exit(128 + SIGKILL);
+  const int in = open("/dev/null", O_RDONLY);
+  if (in < 0 || dup2(in, STDIN_FILENO) < 0) ExecFailed(error_fd);
+  const int out = open(log, O_WRONLY | O_APPEND | O_CREAT, 0644);
+  if (out < 0 || dup2(out, STDOUT_FILENO) < 0 ||
+      dup2(out, STDERR_FILENO) < 0) {
+    ExecFailed(error_fd);
+  }
+  if (in > STDERR_FILENO) close(in);
+  if (out > STDERR_FILENO) close(out);
+  execv(binary, argv);
+  ExecFailed(error_fd);
+}
+
+// Runs `argv_text` (argv[0] the binary) as a cell's child with stdin
+// /dev/null and stdout and stderr appended to `log`; `group` holds its
+// process group while it runs. Returns its wait status; throws when it
+// cannot be started.
+int RunCellProcess(const std::vector<std::string>& argv_text,
+                   const std::string& log, std::atomic<pid_t>& group) {
+  std::vector<std::string> text = argv_text;
+  std::vector<char*> argv;
+  for (std::string& a : text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  // The child writes its errno here if it cannot exec; close-on-exec, so a
+  // read of 0 bytes means the exec happened.
+  int error_pipe[2];
+  if (pipe2(error_pipe, O_CLOEXEC) != 0) {
+    throw std::runtime_error(std::string("pipe2: ") + std::strerror(errno));
+  }
+  const pid_t sweep = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) {
+    const int e = errno;
+    close(error_pipe[0]);
+    close(error_pipe[1]);
+    throw std::runtime_error(std::string("fork: ") + std::strerror(e));
+  }
+  if (pid == 0) {
+    ExecCell(argv[0], argv.data(), log.c_str(), sweep, error_pipe[1]);
+  }
+  close(error_pipe[1]);
+  // Also from here, so that the group exists before a signal is forwarded
+  // to it (fails harmlessly once the child has exec'd).
+  setpgid(pid, pid);
+  group.store(pid);
+  int exec_errno = 0;
+  ssize_t n = 0;
+  do {
+    n = read(error_pipe[0], &exec_errno, sizeof exec_errno);
+  } while (n < 0 && errno == EINTR);
+  close(error_pipe[0]);
+  // Wait without reaping, so that the group id cannot be reused while the
+  // slot still names it; then clear the slot and reap.
+  siginfo_t info{};
+  while (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOWAIT) <
+         0) {
+    if (errno != EINTR) {
+      group.store(0);
+      throw std::runtime_error(std::string("waitid: ") + std::strerror(errno));
+    }
+  }
+  group.store(0);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+    }
+  }
+  if (n == static_cast<ssize_t>(sizeof exec_errno)) {
+    throw std::runtime_error("cannot start " + argv_text[0] + ": " +
+                             std::strerror(exec_errno));
+  }
+  return status;
+}
+
 // Runs one cell's plan; returns its exit status text ("" when it
 // succeeded) and writes error.txt when it did not.
 std::string RunCell(const std::string& binary, const SweepSpec& spec,
                     const SweepCell& cell, const std::string& dir,
-                    int threads) {
+                    int threads, std::atomic<pid_t>& group) {
   EnsureDirectory(dir);
   const std::string log = (fs::path(dir) / "log.txt").string();
   const std::string error_file = (fs::path(dir) / "error.txt").string();
@@ -300,30 +470,7 @@ std::string RunCell(const std::string& binary, const SweepSpec& spec,
     header << "\n";
     if (!header) throw InputError(log + ": cannot write the cell's log");
   }
-  std::vector<char*> argv;
-  for (std::string& a : argv_text) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(),
-                                   O_WRONLY | O_APPEND | O_CREAT, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, binary.c_str(), &actions, nullptr,
-                             argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) {
-    throw std::runtime_error("cannot start " + binary + ": " +
-                             std::strerror(rc));
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
-      throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
-    }
-  }
+  const int status = RunCellProcess(argv_text, log, group);
   std::string what;
   if (WIFEXITED(status)) {
     if (WEXITSTATUS(status) != 0) {
@@ -862,7 +1009,10 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
           ? std::max(1, static_cast<int>(std::thread::hardware_concurrency()) /
                             args.jobs)
           : 0;
-  auto worker = [&] {
+  const size_t threads =
+      std::min<size_t>(static_cast<size_t>(args.jobs), todo.size());
+  CellGroups groups(threads);
+  auto worker = [&](size_t t) {
     while (true) {
       const size_t k = next++;
       if (k >= todo.size()) return;
@@ -870,7 +1020,8 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
       const auto start = std::chrono::steady_clock::now();
       std::string what;
       try {
-        what = RunCell(binary, spec, c, CellDir(args.out, c), cell_threads);
+        what = RunCell(binary, spec, c, CellDir(args.out, c), cell_threads,
+                       groups.slot(t));
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!first_exception) first_exception = std::current_exception();
@@ -895,10 +1046,8 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
       }
     }
   };
-  const size_t threads =
-      std::min<size_t>(static_cast<size_t>(args.jobs), todo.size());
   std::vector<std::thread> pool;
-  for (size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (size_t t = 0; t < threads; ++t) pool.emplace_back(worker, t);
   for (std::thread& t : pool) t.join();
   if (first_exception) std::rethrow_exception(first_exception);
 

@@ -20,7 +20,12 @@
 //   coverwalk plan <config> --out DIR/cells/<id> --set k=v ... [--seed s]
 //                  <plan_args>
 // with its stdout and stderr appended to DIR/cells/<id>/log.txt (each
-// attempt starts with a line "# coverwalk sweep: attempt ...").
+// attempt starts with a line "# coverwalk sweep: attempt ..."). The children
+// die with the sweep: each runs in a process group of its own with a
+// parent-death signal (SIGKILL, Linux), so a sweep killed by any signal,
+// SIGKILL included, leaves no plan running; SIGINT, SIGTERM and SIGHUP sent
+// to the sweep are forwarded to the running cells' groups (plan and what it
+// started, e.g. the plot script) before the sweep dies of them.
 //
 // Before anything runs, every cell's overrides are checked by loading the
 // config with them (LoadExperimentConfig): an unknown key or a bad value is

@@ -1,6 +1,7 @@
 // The reports built from plan runs: the summary.json reader, `coverwalk
 // table` on hand-written summaries, and `coverwalk sweep` (cell order,
-// validation before running, reports from the cells' files, a failing cell,
+// validation before running and at --list, reports from the cells' files, a
+// failing cell, shard folders merged, children that die with the sweep,
 // resume after SIGKILL, shards + merge). The end-to-end sweep tests run the
 // real `plan` on configs/cubes.yaml and are skipped while the binary has no
 // `plan` verb.
@@ -16,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -821,6 +823,175 @@ TEST(Sweep, MergeRejectsAFolderThatIsNotAShardOfTheSameSweep) {
       << Describe(run);
 }
 
+// ------------------------------------------------ children die with a sweep
+
+// State (field 3 of /proc/<pid>/stat) and start time (field 22, which tells
+// a reused pid apart); nullopt when there is no such process.
+struct ProcessStat {
+  char state = 0;
+  unsigned long long start = 0;
+};
+
+std::optional<ProcessStat> ReadProcessStat(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  std::getline(in, text);
+  const size_t name_end = text.rfind(')');  // the name may hold spaces
+  if (name_end == std::string::npos) return std::nullopt;
+  std::istringstream fields(text.substr(name_end + 1));
+  ProcessStat stat;
+  fields >> stat.state;
+  std::string skipped;
+  for (int field = 4; field < 22; ++field) fields >> skipped;
+  fields >> stat.start;
+  if (!fields) return std::nullopt;
+  return stat;
+}
+
+// A process that has ended may stay a zombie until whoever inherited it
+// reaps it: that counts as gone.
+bool Running(pid_t pid, const ProcessStat& when_started) {
+  const std::optional<ProcessStat> now = ReadProcessStat(pid);
+  return now && now->start == when_started.start && now->state != 'Z' &&
+         now->state != 'X';
+}
+
+// Waits up to 20 s for `path` to hold a pid that runs; 0 when none does.
+pid_t WaitForPidFile(const fs::path& path) {
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::istringstream text(ReadAll(path));
+    pid_t pid = 0;
+    if (text >> pid && pid > 0 && ReadProcessStat(pid)) return pid;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return 0;
+}
+
+// Waits up to 5 s for `pid` to end.
+bool EndsWithinSeconds(pid_t pid, const ProcessStat& when_started) {
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (Running(pid, when_started)) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+// RunSweep(args) in a forked copy of this test, in its own process group;
+// returns its pid. (The fake plan needs SweepArgs::binary, which the command
+// line does not offer.)
+pid_t StartSweepProcess(const SweepArgs& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setpgid(0, 0);
+    std::ostringstream out, err;
+    int code = 1;
+    try {
+      code = RunSweep(args, out, err);
+    } catch (...) {
+    }
+    _exit(code);  // no destructors: the TempDir belongs to the test
+  }
+  setpgid(pid, pid);
+  return pid;
+}
+
+// A fake plan that writes its pid to <out>/plan.pid and then runs
+// `then` (shell text) for much longer than the test waits.
+std::string WriteSlowPlan(const TempDir& dir, const std::string& then) {
+  const std::string path = dir.Write(
+      "slow_plan.sh",
+      "#!/bin/sh\n"
+      "while [ $# -gt 0 ]; do [ \"$1\" = --out ] && out=\"$2\"; shift; done\n"
+      "echo $$ > \"$out/plan.pid.tmp\" && mv \"$out/plan.pid.tmp\" "
+      "\"$out/plan.pid\"\n" +
+          then + "\n");
+  fs::permissions(path, fs::perms::owner_all);
+  return path;
+}
+
+TEST(SweepProcesses, APlanBinaryThatCannotStartIsAnUnexpectedFailure) {
+  TempDir dir;
+  SweepArgs args;
+  args.sweep_file = WriteSweep(dir, "  planner.k: [5]\n");
+  args.out = dir.File("out");
+  args.quiet = true;
+  args.binary = dir.File("no_such_plan");
+  std::ostringstream out, err;
+  try {
+    RunSweep(args, out, err);
+    ADD_FAILURE() << "RunSweep returned";
+  } catch (const InputError& e) {
+    ADD_FAILURE() << "not bad input: " << e.what();
+  } catch (const std::runtime_error& e) {
+    EXPECT_TRUE(Contains(e.what(), "cannot start " + args.binary +
+                                       ": No such file or directory"))
+        << e.what();
+  }
+}
+
+TEST(SweepProcesses, SigkillOfTheSweepKillsThePlanItIsRunning) {
+  TempDir dir;
+  SweepArgs args;
+  args.sweep_file = WriteSweep(dir, "  planner.k: [5]\n");
+  args.out = dir.File("out");
+  args.quiet = true;
+  args.binary = WriteSlowPlan(dir, "exec sleep 60");
+  const pid_t sweep = StartSweepProcess(args);
+  const pid_t plan = WaitForPidFile(dir.path() / "out/cells/000/plan.pid");
+  const std::optional<ProcessStat> plan_stat = ReadProcessStat(plan);
+  kill(sweep, SIGKILL);  // the sweep alone, not its group
+  int status = 0;
+  waitpid(sweep, &status, 0);
+  ASSERT_NE(plan, 0) << "the cell's plan did not start within 20 s";
+  ASSERT_TRUE(plan_stat.has_value());
+  const bool ended = EndsWithinSeconds(plan, *plan_stat);
+  if (!ended) kill(plan, SIGKILL);
+  EXPECT_TRUE(ended) << "plan " << plan << " outlived the SIGKILLed sweep";
+}
+
+TEST(SweepProcesses, SigtermOfTheSweepReachesEverythingItsCellsStarted) {
+  TempDir dir;
+  SweepArgs args;
+  args.sweep_file = WriteSweep(dir, "  planner.k: [5, 10]\n");
+  args.out = dir.File("out");
+  args.jobs = 2;
+  args.quiet = true;
+  // plan starts a child of its own (as plan starts the plot script).
+  args.binary = WriteSlowPlan(
+      dir,
+      "sleep 60 &\n"
+      "echo $! > \"$out/child.pid.tmp\" && mv \"$out/child.pid.tmp\" "
+      "\"$out/child.pid\"\n"
+      "wait");
+  const pid_t sweep = StartSweepProcess(args);
+  std::vector<pid_t> pids;
+  for (const char* id : {"000", "001"}) {
+    for (const char* file : {"plan.pid", "child.pid"}) {
+      pids.push_back(
+          WaitForPidFile(dir.path() / "out" / "cells" / id / file));
+    }
+  }
+  std::vector<std::optional<ProcessStat>> stats;
+  for (const pid_t pid : pids) stats.push_back(ReadProcessStat(pid));
+  kill(sweep, SIGTERM);  // the sweep alone, not its group
+  int status = 0;
+  waitpid(sweep, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM)
+      << "the sweep should die of the signal, status " << status;
+  for (size_t i = 0; i < pids.size(); ++i) {
+    ASSERT_NE(pids[i], 0) << "process " << i << " did not start within 20 s";
+    ASSERT_TRUE(stats[i].has_value());
+    const bool ended = EndsWithinSeconds(pids[i], *stats[i]);
+    if (!ended) kill(pids[i], SIGKILL);
+    EXPECT_TRUE(ended) << (i % 2 == 0 ? "plan " : "plan's child ") << pids[i]
+                       << " outlived the sweep";
+  }
+}
+
 // ----------------------------------------------- sweep with the real `plan`
 
 // Starts `coverwalk <args>` in its own process group; returns its pid.
@@ -866,8 +1037,8 @@ TEST(SweepWithPlan, ResumesAfterSigkillRunningEachCellOnceAndShardsMerge) {
   const std::string out = dir.File("single");
   const fs::path cells = fs::path(out) / "cells";
 
-  // Kill the whole process group (sweep and its plan child) once the first
-  // cell has finished.
+  // Kill the sweep's process group once the first cell has finished (its
+  // plan child, in a group of its own, dies with it: SweepProcesses).
   const pid_t pid =
       StartInOwnGroup({"sweep", file, "--out", out, "--jobs", "1"});
   const auto deadline =
