@@ -35,6 +35,11 @@ find_package(CLI11 REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(Threads REQUIRED)
 
+# `cmake --install build [--prefix P]` (default prefix /usr/local) installs
+# P/bin/coverwalk and what it needs at run time, P/share/coverwalk/
+# (experiments/CMakeLists.txt).
+include(GNUInstallDirs)
+
 add_subdirectory(core)
 add_subdirectory(solvers)
 add_subdirectory(experiments)

@@ -20,12 +20,25 @@ target_include_directories(coverwalk_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(coverwalk_experiments
   PUBLIC coverwalk::core coverwalk::solvers yaml-cpp CLI11::CLI11
   PRIVATE coverwalk_warnings)
-# FindPlotScript() (plot_command.cc) locates experiments/scripts/ with it.
-target_compile_definitions(coverwalk_experiments PRIVATE COVERWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# FindPlotScript() (plot_command.cc) looks for the installed plot script
+# relative to the running binary (share/coverwalk from bin/, whatever prefix
+# `cmake --install --prefix` chose), then in the source tree's
+# experiments/scripts/.
+set(COVERWALK_INSTALL_SHARE_DIR "${CMAKE_INSTALL_DATADIR}/coverwalk")
+file(RELATIVE_PATH COVERWALK_SHARE_FROM_BIN
+  "${CMAKE_INSTALL_FULL_BINDIR}" "${CMAKE_INSTALL_PREFIX}/${COVERWALK_INSTALL_SHARE_DIR}")
+target_compile_definitions(coverwalk_experiments PRIVATE
+  COVERWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  COVERWALK_SHARE_FROM_BIN="${COVERWALK_SHARE_FROM_BIN}")
 
 add_executable(coverwalk coverwalk_main.cc)
 target_link_libraries(coverwalk PRIVATE coverwalk::experiments coverwalk_warnings)
 target_compile_definitions(coverwalk PRIVATE COVERWALK_VERSION="${PROJECT_VERSION}")
+
+# What `coverwalk` needs at run time: itself and the plot script (plot, and
+# plan's figures).
+install(TARGETS coverwalk RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(PROGRAMS scripts/plot_results.py DESTINATION ${COVERWALK_INSTALL_SHARE_DIR})
 
 if(COVERWALK_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -16,9 +16,9 @@
 
 #include "core/errors.h"
 
-#ifndef COVERWALK_SOURCE_DIR
+#if !defined(COVERWALK_SOURCE_DIR) || !defined(COVERWALK_SHARE_FROM_BIN)
 // Set on coverwalk_experiments in experiments/CMakeLists.txt.
-#error "COVERWALK_SOURCE_DIR (the source tree) is not defined"
+#error "COVERWALK_SOURCE_DIR or COVERWALK_SHARE_FROM_BIN is not defined"
 #endif
 
 extern char** environ;
@@ -113,6 +113,17 @@ const std::vector<std::string>& PlanFigureFiles() {
 std::string FindPlotScript() {
   const std::string overridden = Environment("COVERWALK_PLOT_SCRIPT");
   if (!overridden.empty()) return overridden;
+  std::error_code ec;
+  const std::filesystem::path binary =
+      std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed =
+        (binary.parent_path() / COVERWALK_SHARE_FROM_BIN / "plot_results.py")
+            .lexically_normal();
+    if (std::filesystem::is_regular_file(installed, ec)) {
+      return installed.string();
+    }
+  }
   return std::string(COVERWALK_SOURCE_DIR) +
          "/experiments/scripts/plot_results.py";
 }

@@ -1,7 +1,8 @@
 // `coverwalk plot DIR [--out FIGDIR]`: re-draws the figures of a result
 // folder (`plan`'s output or a sweep folder with results.csv) from its CSV,
 // JSON and OBJ files only, by running experiments/scripts/plot_results.py
-// (matplotlib, Agg backend) with a Python 3 that has matplotlib. The figures
+// (or its installed copy, see FindPlotScript) (matplotlib, Agg backend) with
+// a Python 3 that has matplotlib. The figures
 // go to FIGDIR (default DIR/figures); the script's docstring lists them and
 // the files each one needs. A figure whose files are missing is skipped with
 // a note on stderr.
@@ -48,10 +49,12 @@ int RunPlot(const PlotArgs& args, std::ostream& err);
 // figures/walk.png, figures/coverage.png.
 const std::vector<std::string>& PlanFigureFiles();
 
-// The path of plot_results.py: $COVERWALK_PLOT_SCRIPT when set, else
+// The path of plot_results.py: $COVERWALK_PLOT_SCRIPT when set, else the
+// installed copy next to the running binary (<prefix>/share/coverwalk/ for
+// <prefix>/bin/coverwalk, after `cmake --install`) when it exists, else
 // <source dir>/experiments/scripts/plot_results.py with the source dir the
-// build was configured from (COVERWALK_SOURCE_DIR). Not checked for
-// existence.
+// build was configured from (COVERWALK_SOURCE_DIR). The last is not checked
+// for existence.
 std::string FindPlotScript();
 
 // A Python 3 interpreter that can import matplotlib: $COVERWALK_PYTHON when

@@ -72,3 +72,13 @@ if(TARGET table_sweep_test)
   target_compile_definitions(table_sweep_test PRIVATE COVERWALK_BINARY="$<TARGET_FILE:coverwalk>")
   add_dependencies(table_sweep_test coverwalk)
 endif()
+# Runs `cmake --install` of this build into temporary prefixes: needs the
+# installed targets built first.
+coverwalk_add_test(install_test experiments/install_test.cc)
+if(TARGET install_test)
+  target_compile_definitions(install_test PRIVATE
+    COVERWALK_BINARY="$<TARGET_FILE:coverwalk>"
+    COVERWALK_CMAKE_COMMAND="${CMAKE_COMMAND}"
+    COVERWALK_BUILD_DIR="${PROJECT_BINARY_DIR}")
+  add_dependencies(install_test coverwalk)
+endif()

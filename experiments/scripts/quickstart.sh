@@ -8,6 +8,9 @@ cd "$(dirname "$0")/../.."
 bash experiments/scripts/install_deps.sh
 cmake --preset release
 cmake --build --preset release
+# coverwalk on PATH: /usr/local/bin/coverwalk and /usr/local/share/coverwalk/
+# (README, Install; COVERWALK_PREFIX=DIR installs under DIR instead).
+cmake --install build --prefix "${COVERWALK_PREFIX:-/usr/local}"
 echo
 echo "== coverwalk mesh-info configs/stern_section.yaml   (a bundled real mesh)"
 ./build/experiments/coverwalk mesh-info configs/stern_section.yaml
@@ -21,3 +24,5 @@ echo "== coverwalk plan configs/ship_stern.yaml --out build/plan/ship_stern   (e
 echo
 echo "Results: build/plan/sphere and build/plan/ship_stern (summary.json, walk.csv,"
 echo "graph.cwg, PLY/OBJ exports); figures in build/plan/*/figures/*.png."
+echo "coverwalk is installed as ${COVERWALK_PREFIX:-/usr/local}/bin/coverwalk (and is"
+echo "build/experiments/coverwalk in the checkout)."
