@@ -1,6 +1,8 @@
 // `cmake --install` into a temporary prefix, then the installed binary run
-// from there: `coverwalk --version` and `plot` with the installed plot
-// script.
+// from there: `coverwalk --version`, `plot` with the installed plot script,
+// and the Slurm template (experiments/slurm/sweep_array.sbatch) run under
+// bash as an array task, finding the binary on PATH or in the submit
+// folder's build tree.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -116,6 +118,85 @@ TEST(Install, InstalledPlotDrawsFigures) {
   const std::string png = ReadAll(run.path() / "figures" / "coverage.png");
   EXPECT_EQ(png.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8))
       << Describe(plot);
+}
+
+// ----------------------------------------------------------- Slurm template
+
+// A two-cell sweep over configs/cubes.yaml in `dir`.
+std::string WriteTwoCellSweep(const TempDir& dir) {
+  return dir.Write("sweep.yaml",
+                   "config: " + Source("configs/cubes.yaml") +
+                       "\nparameters:\n  seed: [1, 2]\n"
+                       "plan_args: [--no-figures, --quiet]\n");
+}
+
+// The template run under bash as array task 1 of 2, with `environment`
+// (VAR=value words, shell-quoted) and nothing else from Slurm.
+RunResult RunTemplate(const std::string& sweep, const std::string& dir,
+                      const std::string& environment) {
+  return Shell("env -u COVERWALK SWEEP=" + ShellQuote(sweep) +
+               " DIR=" + ShellQuote(dir) +
+               " SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=2 " +
+               environment + " bash " +
+               ShellQuote(Source("experiments/slurm/sweep_array.sbatch")));
+}
+
+TEST(SlurmTemplate, RunsItsTasksShardWithTheCoverwalkFoundOnPath) {
+  TempDir prefix;
+  const RunResult install = Install(prefix.path());
+  ASSERT_EQ(install.exit_code, 0) << Describe(install);
+  TempDir dir;
+  const std::string sweep = WriteTwoCellSweep(dir);
+  const std::string bin = (prefix.path() / "bin").string();
+  // An empty submit folder: no build tree to fall back on.
+  fs::create_directories(dir.path() / "submit");
+  const RunResult run = RunTemplate(
+      sweep, dir.File("out"),
+      "PATH=" + ShellQuote(bin + ":/usr/bin:/bin") +
+          " SLURM_SUBMIT_DIR=" + ShellQuote(dir.File("submit")));
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "shard 1/2 of " + sweep + " into " +
+                                    dir.File("out") + " with " + bin +
+                                    "/coverwalk"))
+      << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "shard 1/2: 1 cells run, 0 failed"))
+      << Describe(run);
+  // Shard 1 of 2 is cell 001 only, run by the installed binary.
+  const fs::path cells = dir.path() / "out" / "cells";
+  EXPECT_TRUE(fs::exists(cells / "001" / "summary.json"));
+  EXPECT_FALSE(fs::exists(cells / "000"));
+  EXPECT_TRUE(Contains(ReadAll(cells / "001" / "log.txt"),
+                       ": " + bin + "/coverwalk plan "))
+      << ReadAll(cells / "001" / "log.txt");
+}
+
+TEST(SlurmTemplate, FallsBackOnTheBuildTreeOfTheSubmitFolderThenSaysWhatIsMissing) {
+  TempDir dir;
+  const std::string sweep = WriteTwoCellSweep(dir);
+  // A checkout's build tree in the submit folder, no coverwalk on PATH.
+  const fs::path build = dir.path() / "checkout" / "build" / "experiments";
+  fs::create_directories(build);
+  fs::create_symlink(COVERWALK_BINARY, build / "coverwalk");
+  const RunResult run =
+      RunTemplate(sweep, dir.File("out"),
+                  "PATH=/usr/bin:/bin SLURM_SUBMIT_DIR=" +
+                      ShellQuote(dir.File("checkout")));
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "with " + (build / "coverwalk").string()))
+      << Describe(run);
+  EXPECT_TRUE(fs::exists(dir.path() / "out" / "cells" / "001" / "summary.json"));
+
+  fs::create_directories(dir.path() / "empty");
+  const RunResult missing =
+      RunTemplate(sweep, dir.File("out2"),
+                  "PATH=/usr/bin:/bin SLURM_SUBMIT_DIR=" +
+                      ShellQuote(dir.File("empty")));
+  EXPECT_EQ(missing.exit_code, 2) << Describe(missing);
+  EXPECT_TRUE(Contains(missing.err, "no coverwalk binary at " +
+                                        dir.File("empty") +
+                                        "/build/experiments/coverwalk"))
+      << Describe(missing);
+  EXPECT_FALSE(fs::exists(dir.path() / "out2"));
 }
 
 }  // namespace
