@@ -322,13 +322,13 @@ class CellGroups {
     g_cell_group_count.store(workers);
     registered_ = true;
     for (const int sig : kForwardedSignals) {
-      struct sigaction old{};
+      struct sigaction old = {};
       if (sigaction(sig, nullptr, &old) != 0) continue;
       // Ignored (nohup) or handled by someone else: left as it is.
       if ((old.sa_flags & SA_SIGINFO) != 0 || old.sa_handler != SIG_DFL) {
         continue;
       }
-      struct sigaction forward{};
+      struct sigaction forward = {};
       forward.sa_handler = ForwardSignalToCells;
       sigemptyset(&forward.sa_mask);
       forward.sa_flags = SA_RESTART;
@@ -376,8 +376,7 @@ class CellGroups {
   const int in = open("/dev/null", O_RDONLY);
   if (in < 0 || dup2(in, STDIN_FILENO) < 0) ExecFailed(error_fd);
   const int out = open(log, O_WRONLY | O_APPEND | O_CREAT, 0644);
-  if (out < 0 || dup2(out, STDOUT_FILENO) < 0 ||
-      dup2(out, STDERR_FILENO) < 0) {
+  if (out < 0 || dup2(out, STDOUT_FILENO) < 0 || dup2(out, STDERR_FILENO) < 0) {
     ExecFailed(error_fd);
   }
   if (in > STDERR_FILENO) close(in);
@@ -427,8 +426,7 @@ int RunCellProcess(const std::vector<std::string>& argv_text,
   // Wait without reaping, so that the group id cannot be reused while the
   // slot still names it; then clear the slot and reap.
   siginfo_t info{};
-  while (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOWAIT) <
-         0) {
+  while (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOWAIT) < 0) {
     if (errno != EINTR) {
       group.store(0);
       throw std::runtime_error(std::string("waitid: ") + std::strerror(errno));
@@ -451,8 +449,8 @@ int RunCellProcess(const std::vector<std::string>& argv_text,
 // Runs one cell's plan; returns its exit status text ("" when it
 // succeeded) and writes error.txt when it did not.
 std::string RunCell(const std::string& binary, const SweepSpec& spec,
-                    const SweepCell& cell, const std::string& dir,
-                    int threads, std::atomic<pid_t>& group) {
+                    const SweepCell& cell, const std::string& dir, int threads,
+                    std::atomic<pid_t>& group) {
   EnsureDirectory(dir);
   const std::string log = (fs::path(dir) / "log.txt").string();
   const std::string error_file = (fs::path(dir) / "error.txt").string();
@@ -659,9 +657,9 @@ void GatherCells(const std::vector<std::string>& from, const std::string& out,
                        "--out folder of a shard of " +
                        spec.path + ")");
     }
-    CheckSweepRecord(dir, spec,
-                     "merge only folders of the same sweep (--merge " + dir +
-                         ")");
+    CheckSweepRecord(
+        dir, spec,
+        "merge only folders of the same sweep (--merge " + dir + ")");
     sources.push_back(dir);
   }
   std::vector<size_t> copied(sources.size(), 0);

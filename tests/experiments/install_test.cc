@@ -65,8 +65,7 @@ TEST(Install, PutsCoverwalkInPrefixBinAndThePlotScriptInPrefixShare) {
   ASSERT_TRUE(fs::is_regular_file(binary)) << Describe(install);
   EXPECT_EQ(ReadAll(script),
             ReadAll(Source("experiments/scripts/plot_results.py")));
-  const RunResult version =
-      Shell(ShellQuote(binary.string()) + " --version");
+  const RunResult version = Shell(ShellQuote(binary.string()) + " --version");
   EXPECT_EQ(version.exit_code, 0) << Describe(version);
   EXPECT_TRUE(Contains(version.out, "coverwalk ")) << Describe(version);
 }
@@ -107,10 +106,10 @@ TEST(Install, InstalledPlotDrawsFigures) {
   run.Write("coverage.csv",
             "seconds,samples,graph_nodes,covered,fraction\n"
             "0,0,1,0,0\n0.1,2,2,2,0.5\n0.2,4,3,3,0.75\n");
-  const RunResult plot = Shell(
-      "env -u COVERWALK_PLOT_SCRIPT -u COVERWALK_PYTHON " +
-      ShellQuote((prefix.path() / "bin" / "coverwalk").string()) + " plot " +
-      ShellQuote(run.path().string()));
+  const RunResult plot =
+      Shell("env -u COVERWALK_PLOT_SCRIPT -u COVERWALK_PYTHON " +
+            ShellQuote((prefix.path() / "bin" / "coverwalk").string()) +
+            " plot " + ShellQuote(run.path().string()));
   if (plot.exit_code == 1 && Contains(plot.err, "is not installed")) {
     GTEST_SKIP() << plot.err;
   }
@@ -124,10 +123,9 @@ TEST(Install, InstalledPlotDrawsFigures) {
 
 // A two-cell sweep over configs/cubes.yaml in `dir`.
 std::string WriteTwoCellSweep(const TempDir& dir) {
-  return dir.Write("sweep.yaml",
-                   "config: " + Source("configs/cubes.yaml") +
-                       "\nparameters:\n  seed: [1, 2]\n"
-                       "plan_args: [--no-figures, --quiet]\n");
+  return dir.Write("sweep.yaml", "config: " + Source("configs/cubes.yaml") +
+                                     "\nparameters:\n  seed: [1, 2]\n"
+                                     "plan_args: [--no-figures, --quiet]\n");
 }
 
 // The template run under bash as array task 1 of 2, with `environment`
@@ -150,10 +148,10 @@ TEST(SlurmTemplate, RunsItsTasksShardWithTheCoverwalkFoundOnPath) {
   const std::string bin = (prefix.path() / "bin").string();
   // An empty submit folder: no build tree to fall back on.
   fs::create_directories(dir.path() / "submit");
-  const RunResult run = RunTemplate(
-      sweep, dir.File("out"),
-      "PATH=" + ShellQuote(bin + ":/usr/bin:/bin") +
-          " SLURM_SUBMIT_DIR=" + ShellQuote(dir.File("submit")));
+  const RunResult run =
+      RunTemplate(sweep, dir.File("out"),
+                  "PATH=" + ShellQuote(bin + ":/usr/bin:/bin") +
+                      " SLURM_SUBMIT_DIR=" + ShellQuote(dir.File("submit")));
   ASSERT_EQ(run.exit_code, 0) << Describe(run);
   EXPECT_TRUE(Contains(run.err, "shard 1/2 of " + sweep + " into " +
                                     dir.File("out") + " with " + bin +
@@ -170,27 +168,27 @@ TEST(SlurmTemplate, RunsItsTasksShardWithTheCoverwalkFoundOnPath) {
       << ReadAll(cells / "001" / "log.txt");
 }
 
-TEST(SlurmTemplate, FallsBackOnTheBuildTreeOfTheSubmitFolderThenSaysWhatIsMissing) {
+TEST(SlurmTemplate,
+     FallsBackOnTheBuildTreeOfTheSubmitFolderThenSaysWhatIsMissing) {
   TempDir dir;
   const std::string sweep = WriteTwoCellSweep(dir);
   // A checkout's build tree in the submit folder, no coverwalk on PATH.
   const fs::path build = dir.path() / "checkout" / "build" / "experiments";
   fs::create_directories(build);
   fs::create_symlink(COVERWALK_BINARY, build / "coverwalk");
-  const RunResult run =
-      RunTemplate(sweep, dir.File("out"),
-                  "PATH=/usr/bin:/bin SLURM_SUBMIT_DIR=" +
-                      ShellQuote(dir.File("checkout")));
+  const RunResult run = RunTemplate(sweep, dir.File("out"),
+                                    "PATH=/usr/bin:/bin SLURM_SUBMIT_DIR=" +
+                                        ShellQuote(dir.File("checkout")));
   ASSERT_EQ(run.exit_code, 0) << Describe(run);
   EXPECT_TRUE(Contains(run.err, "with " + (build / "coverwalk").string()))
       << Describe(run);
-  EXPECT_TRUE(fs::exists(dir.path() / "out" / "cells" / "001" / "summary.json"));
+  EXPECT_TRUE(
+      fs::exists(dir.path() / "out" / "cells" / "001" / "summary.json"));
 
   fs::create_directories(dir.path() / "empty");
-  const RunResult missing =
-      RunTemplate(sweep, dir.File("out2"),
-                  "PATH=/usr/bin:/bin SLURM_SUBMIT_DIR=" +
-                      ShellQuote(dir.File("empty")));
+  const RunResult missing = RunTemplate(
+      sweep, dir.File("out2"),
+      "PATH=/usr/bin:/bin SLURM_SUBMIT_DIR=" + ShellQuote(dir.File("empty")));
   EXPECT_EQ(missing.exit_code, 2) << Describe(missing);
   EXPECT_TRUE(Contains(missing.err, "no coverwalk binary at " +
                                         dir.File("empty") +

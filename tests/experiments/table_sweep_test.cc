@@ -560,8 +560,7 @@ TEST(Sweep, ListChecksEveryCellAsARunDoesAndExitsWith2OnABadKeyOrValue) {
   EXPECT_EQ(shard.exit_code, 2) << Describe(shard);
   EXPECT_TRUE(Contains(shard.err, "cell 001 (planner.k=-1)"))
       << Describe(shard);
-  const std::string keys =
-      WriteSweep(dir, "  planner.kk: [5]\n", "keys.yaml");
+  const std::string keys = WriteSweep(dir, "  planner.kk: [5]\n", "keys.yaml");
   const RunResult key = Coverwalk("sweep " + ShellQuote(keys) + " --list");
   EXPECT_EQ(key.exit_code, 2) << Describe(key);
   EXPECT_TRUE(Contains(key.err, "cell 000 (planner.kk=5)")) << Describe(key);
@@ -630,10 +629,10 @@ TEST(Sweep, AChangedSweepFileIsDetectedNamingTheChange) {
   const std::string out = dir.File("out");
   const std::string file = WriteSweep(dir, "  planner.k: [5, 10]\n");
   // Records the sweep (both cells missing: exit 4).
-  ASSERT_EQ(
-      Coverwalk("sweep " + ShellQuote(file) + " --out " + ShellQuote(out) + " --merge")
-          .exit_code,
-      4);
+  ASSERT_EQ(Coverwalk("sweep " + ShellQuote(file) + " --out " +
+                      ShellQuote(out) + " --merge")
+                .exit_code,
+            4);
   WriteSweep(dir, "  planner.k: [5, 10, 20]\n");
   RunResult run =
       Coverwalk("sweep " + ShellQuote(file) + " --out " + ShellQuote(out) + " --merge");
@@ -731,8 +730,7 @@ int RunShard(const std::string& file, const std::string& out,
 TEST(Sweep, MergeGathersShardFoldersIntoOutAndExitsWith4UntilNoCellIsMissing) {
   TempDir dir;
   // Cells 000 (k=5), 001 (k=10, fails), 002 (k=20), 003 (k=30).
-  const std::string file =
-      WriteSweep(dir, "  planner.k: [5, 10, 20, 30]\n");
+  const std::string file = WriteSweep(dir, "  planner.k: [5, 10, 20, 30]\n");
   const std::string plan = WriteFakePlan(dir);
   const std::string a = dir.File("shard0");
   const std::string b = dir.File("shard1");
@@ -808,13 +806,14 @@ TEST(Sweep, MergeRejectsAFolderThatIsNotAShardOfTheSameSweep) {
                             ShellQuote(dir.File("merged")) + " --merge ";
   RunResult run = Coverwalk(merge + ShellQuote(dir.File("other")));
   EXPECT_EQ(run.exit_code, 2) << Describe(run);
-  EXPECT_TRUE(Contains(run.err, "parameter planner.k had values [5, 20], now "
-                                "[5, 10]"))
+  EXPECT_TRUE(Contains(run.err,
+                       "parameter planner.k had values [5, 20], now "
+                       "[5, 10]"))
       << Describe(run);
   run = Coverwalk(merge + ShellQuote(dir.File("nowhere")));
   EXPECT_EQ(run.exit_code, 2) << Describe(run);
-  EXPECT_TRUE(Contains(run.err, "--merge: " + dir.File("nowhere") +
-                                    ": no such folder"))
+  EXPECT_TRUE(
+      Contains(run.err, "--merge: " + dir.File("nowhere") + ": no such folder"))
       << Describe(run);
   fs::create_directories(dir.path() / "plain");
   run = Coverwalk(merge + ShellQuote(dir.File("plain")));
@@ -971,8 +970,7 @@ TEST(SweepProcesses, SigtermOfTheSweepReachesEverythingItsCellsStarted) {
   std::vector<pid_t> pids;
   for (const char* id : {"000", "001"}) {
     for (const char* file : {"plan.pid", "child.pid"}) {
-      pids.push_back(
-          WaitForPidFile(dir.path() / "out" / "cells" / id / file));
+      pids.push_back(WaitForPidFile(dir.path() / "out" / "cells" / id / file));
     }
   }
   std::vector<std::optional<ProcessStat>> stats;
