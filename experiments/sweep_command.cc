@@ -1075,7 +1075,8 @@ void RegisterSweepCommand(CLI::App& app, CommandAction* action) {
                   "Sweep folder: DIR/cells/<id>/ per cell, results.csv, "
                   "summary.md, summary.csv, sweep.json");
   sub->add_option("-j,--jobs", args->jobs, "Cells run at once (default 1)");
-  sub->add_flag("--list", args->list, "Print the cells and exit");
+  sub->add_flag("--list", args->list,
+                "Check every cell's overrides, print the cells and exit");
   sub->add_option("--shard", args->shard,
                   "Run only the cells with index % N == i (i/N, 0-based: "
                   "0 <= i < N)");
@@ -1085,7 +1086,7 @@ void RegisterSweepCommand(CLI::App& app, CommandAction* action) {
                       "shard folder DIR into --out and write the reports "
                       "(exit 4 while cells are missing or failed)")
           ->expected(0, CLI::detail::expected_max_vector_size)
-          ->type_name("[DIR...]");
+          ->type_name("[DIR]");
   sub->add_flag("-q,--quiet", args->quiet, "No progress lines on stderr");
   sub->callback([args, action, merge] {
     // A bare --merge gives one empty value.
