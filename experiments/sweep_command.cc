@@ -1,7 +1,8 @@
 #include "experiments/sweep_command.h"
 
 #include <fcntl.h>
-#include <spawn.h>
+#include <signal.h>
+#include <sys/prctl.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -31,8 +32,6 @@
 #include "experiments/experiment_config.h"
 #include "experiments/plan_summary.h"
 #include "experiments/result_files.h"
-
-extern char** environ;
 
 namespace coverwalk {
 namespace {
@@ -199,24 +198,33 @@ std::string SweepChange(const JsonValue& recorded, const SweepSpec& spec) {
   return "";
 }
 
+// Checks that DIR/sweep.json (which exists) describes `spec`; `remedy` ends
+// the message when it does not.
+void CheckSweepRecord(const std::string& dir, const SweepSpec& spec,
+                      const std::string& remedy) {
+  const std::string path = (fs::path(dir) / "sweep.json").string();
+  const JsonValue recorded = ReadJsonFile(path);
+  const JsonValue* format = recorded.Find("format");
+  if (format == nullptr || !format->is_string() ||
+      format->AsString() != kSweepFormat) {
+    throw InputError(path + ": not a sweep record (\"format\" is not \"" +
+                     std::string(kSweepFormat) + "\")");
+  }
+  const std::string change = SweepChange(recorded, spec);
+  if (!change.empty()) {
+    throw InputError(spec.path + ": the sweep differs from the one " + dir +
+                     " was started with (" + path + "): " + change + "; " +
+                     remedy);
+  }
+}
+
 // Writes DIR/sweep.json, or checks that the one there describes `spec`.
 void RecordOrCheckSweep(const std::string& out, const SweepSpec& spec,
                         const std::vector<SweepCell>& cells) {
   const std::string path = (fs::path(out) / "sweep.json").string();
   if (fs::exists(path)) {
-    const JsonValue recorded = ReadJsonFile(path);
-    const JsonValue* format = recorded.Find("format");
-    if (format == nullptr || !format->is_string() ||
-        format->AsString() != kSweepFormat) {
-      throw InputError(path + ": not a sweep record (\"format\" is not \"" +
-                       std::string(kSweepFormat) + "\")");
-    }
-    const std::string change = SweepChange(recorded, spec);
-    if (!change.empty()) {
-      throw InputError(spec.path + ": the sweep differs from the one " + out +
-                       " was started with (" + path + "): " + change +
-                       "; use a new --out folder or restore the sweep file");
-    }
+    CheckSweepRecord(out, spec,
+                     "use a new --out folder or restore the sweep file");
     return;
   }
   EnsureDirectory(out);
@@ -270,11 +278,180 @@ CellOutcome InspectCell(const std::string& dir) {
   return o;
 }
 
+// ------------------------------------------------------ cell processes
+//
+// Each cell's plan is a child in a process group of its own (so that plan
+// and whatever it starts, e.g. the plot script's Python, are signalled
+// together) with a parent-death signal (PR_SET_PDEATHSIG, SIGKILL), so that
+// it dies with the sweep however the sweep ends, SIGKILL included. While the
+// cells run, SIGINT, SIGTERM and SIGHUP (when not ignored) are forwarded to
+// the running cells' groups, and then the sweep dies of the signal as it
+// would have without the handler.
+
+constexpr int kForwardedSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+// The process groups of the running cells, one slot per worker (0: none),
+// for the signal handler: lock-free atomics behind an atomic pointer.
+std::atomic<std::atomic<pid_t>*> g_cell_groups{nullptr};
+std::atomic<size_t> g_cell_group_count{0};
+
+void ForwardSignalToCells(int sig) {
+  std::atomic<pid_t>* groups = g_cell_groups.load();
+  const size_t count = groups == nullptr ? 0 : g_cell_group_count.load();
+  for (size_t i = 0; i < count; ++i) {
+    const pid_t group = groups[i].load();
+    if (group > 0) kill(-group, sig);
+  }
+  // Blocked while the handler runs: delivered, with the default action, on
+  // return.
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
+// Owns the slots and the handlers for the duration of a sweep's run.
+class CellGroups {
+ public:
+  explicit CellGroups(size_t workers)
+      : slots_(std::make_unique<std::atomic<pid_t>[]>(workers)) {
+    for (size_t i = 0; i < workers; ++i) slots_[i].store(0);
+    std::atomic<pid_t>* expected = nullptr;
+    // One sweep per process forwards signals (a second one in the same
+    // process, which only tests could start, keeps its slots to itself).
+    if (!g_cell_groups.compare_exchange_strong(expected, slots_.get())) {
+      return;
+    }
+    g_cell_group_count.store(workers);
+    registered_ = true;
+    for (const int sig : kForwardedSignals) {
+      struct sigaction old = {};
+      if (sigaction(sig, nullptr, &old) != 0) continue;
+      // Ignored (nohup) or handled by someone else: left as it is.
+      if ((old.sa_flags & SA_SIGINFO) != 0 || old.sa_handler != SIG_DFL) {
+        continue;
+      }
+      struct sigaction forward = {};
+      forward.sa_handler = ForwardSignalToCells;
+      sigemptyset(&forward.sa_mask);
+      forward.sa_flags = SA_RESTART;
+      if (sigaction(sig, &forward, nullptr) == 0) {
+        installed_.push_back({sig, old});
+      }
+    }
+  }
+  ~CellGroups() {
+    for (const auto& [sig, old] : installed_) sigaction(sig, &old, nullptr);
+    if (registered_) {
+      g_cell_group_count.store(0);
+      g_cell_groups.store(nullptr);
+    }
+  }
+  CellGroups(const CellGroups&) = delete;
+  CellGroups& operator=(const CellGroups&) = delete;
+
+  std::atomic<pid_t>& slot(size_t worker) { return slots_[worker]; }
+
+ private:
+  std::unique_ptr<std::atomic<pid_t>[]> slots_;
+  bool registered_ = false;
+  std::vector<std::pair<int, struct sigaction>> installed_;
+};
+
+// Reports errno on `error_fd` and ends the child.
+[[noreturn]] void ExecFailed(int error_fd) {
+  const int e = errno;
+  (void)!write(error_fd, &e, sizeof e);
+  _exit(127);
+}
+
+// The child's side of RunCellProcess, between fork() and exec:
+// async-signal-safe calls only (another thread may have held malloc's lock
+// at the fork). Reports a failure as its errno on `error_fd`.
+[[noreturn]] void ExecCell(const char* binary, char* const* argv,
+                           const char* log, pid_t sweep, int error_fd) {
+  setpgid(0, 0);
+  // Fires when the thread that forked ends; that thread waits for this child
+  // (RunCell), so it ends after it, or with the whole sweep.
+  if (prctl(PR_SET_PDEATHSIG, SIGKILL) != 0) ExecFailed(error_fd);
+  // The sweep died before the prctl: nobody would kill this child.
+  if (getppid() != sweep) _exit(128 + SIGKILL);
+  const int in = open("/dev/null", O_RDONLY);
+  if (in < 0 || dup2(in, STDIN_FILENO) < 0) ExecFailed(error_fd);
+  const int out = open(log, O_WRONLY | O_APPEND | O_CREAT, 0644);
+  if (out < 0 || dup2(out, STDOUT_FILENO) < 0 || dup2(out, STDERR_FILENO) < 0) {
+    ExecFailed(error_fd);
+  }
+  if (in > STDERR_FILENO) close(in);
+  if (out > STDERR_FILENO) close(out);
+  execv(binary, argv);
+  ExecFailed(error_fd);
+}
+
+// Runs `argv_text` (argv[0] the binary) as a cell's child with stdin
+// /dev/null and stdout and stderr appended to `log`; `group` holds its
+// process group while it runs. Returns its wait status; throws when it
+// cannot be started.
+int RunCellProcess(const std::vector<std::string>& argv_text,
+                   const std::string& log, std::atomic<pid_t>& group) {
+  std::vector<std::string> text = argv_text;
+  std::vector<char*> argv;
+  for (std::string& a : text) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  // The child writes its errno here if it cannot exec; close-on-exec, so a
+  // read of 0 bytes means the exec happened.
+  int error_pipe[2];
+  if (pipe2(error_pipe, O_CLOEXEC) != 0) {
+    throw std::runtime_error(std::string("pipe2: ") + std::strerror(errno));
+  }
+  const pid_t sweep = getpid();
+  const pid_t pid = fork();
+  if (pid < 0) {
+    const int e = errno;
+    close(error_pipe[0]);
+    close(error_pipe[1]);
+    throw std::runtime_error(std::string("fork: ") + std::strerror(e));
+  }
+  if (pid == 0) {
+    ExecCell(argv[0], argv.data(), log.c_str(), sweep, error_pipe[1]);
+  }
+  close(error_pipe[1]);
+  // Also from here, so that the group exists before a signal is forwarded
+  // to it (fails harmlessly once the child has exec'd).
+  setpgid(pid, pid);
+  group.store(pid);
+  int exec_errno = 0;
+  ssize_t n = 0;
+  do {
+    n = read(error_pipe[0], &exec_errno, sizeof exec_errno);
+  } while (n < 0 && errno == EINTR);
+  close(error_pipe[0]);
+  // Wait without reaping, so that the group id cannot be reused while the
+  // slot still names it; then clear the slot and reap.
+  siginfo_t info{};
+  while (waitid(P_PID, static_cast<id_t>(pid), &info, WEXITED | WNOWAIT) < 0) {
+    if (errno != EINTR) {
+      group.store(0);
+      throw std::runtime_error(std::string("waitid: ") + std::strerror(errno));
+    }
+  }
+  group.store(0);
+  int status = 0;
+  while (waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
+    }
+  }
+  if (n == static_cast<ssize_t>(sizeof exec_errno)) {
+    throw std::runtime_error("cannot start " + argv_text[0] + ": " +
+                             std::strerror(exec_errno));
+  }
+  return status;
+}
+
 // Runs one cell's plan; returns its exit status text ("" when it
 // succeeded) and writes error.txt when it did not.
 std::string RunCell(const std::string& binary, const SweepSpec& spec,
-                    const SweepCell& cell, const std::string& dir,
-                    int threads) {
+                    const SweepCell& cell, const std::string& dir, int threads,
+                    std::atomic<pid_t>& group) {
   EnsureDirectory(dir);
   const std::string log = (fs::path(dir) / "log.txt").string();
   const std::string error_file = (fs::path(dir) / "error.txt").string();
@@ -292,30 +469,7 @@ std::string RunCell(const std::string& binary, const SweepSpec& spec,
     header << "\n";
     if (!header) throw InputError(log + ": cannot write the cell's log");
   }
-  std::vector<char*> argv;
-  for (std::string& a : argv_text) argv.push_back(a.data());
-  argv.push_back(nullptr);
-
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(),
-                                   O_WRONLY | O_APPEND | O_CREAT, 0644);
-  posix_spawn_file_actions_adddup2(&actions, 1, 2);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, binary.c_str(), &actions, nullptr,
-                             argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  if (rc != 0) {
-    throw std::runtime_error("cannot start " + binary + ": " +
-                             std::strerror(rc));
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) {
-      throw std::runtime_error(std::string("waitpid: ") + std::strerror(errno));
-    }
-  }
+  const int status = RunCellProcess(argv_text, log, group);
   std::string what;
   if (WIFEXITED(status)) {
     if (WEXITSTATUS(status) != 0) {
@@ -474,6 +628,76 @@ std::vector<CellOutcome> WriteReports(const std::string& out,
                       ResultsCsv(spec, cells, outcomes));
   WriteSummaries(out, spec, cells, outcomes);
   return outcomes;
+}
+
+bool CellDone(const std::string& dir) {
+  return fs::exists(fs::path(dir) / "summary.json");
+}
+
+// --merge DIR...: copies into OUT/cells/ every cell that is not done there
+// from the first of `from` where it is done, else, when OUT has no error.txt
+// for it, from the first where it failed (so that its error reaches
+// results.csv). Each folder must be a sweep folder of the same sweep; OUT
+// itself among them is skipped. A cell is copied under a temporary name and
+// renamed, so OUT never holds half a cell that looks done.
+void GatherCells(const std::vector<std::string>& from, const std::string& out,
+                 const SweepSpec& spec, const std::vector<SweepCell>& cells,
+                 std::ostream* log) {
+  std::vector<std::string> sources;
+  for (const std::string& dir : from) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
+      throw InputError("--merge: " + dir +
+                       ": no such folder (expected the --out folder of a "
+                       "shard: coverwalk sweep SWEEP --out DIR --shard i/N)");
+    }
+    if (fs::equivalent(dir, out)) continue;
+    if (!fs::exists(fs::path(dir) / "sweep.json")) {
+      throw InputError("--merge: " + dir +
+                       ": not a sweep folder (no sweep.json; expected the "
+                       "--out folder of a shard of " +
+                       spec.path + ")");
+    }
+    CheckSweepRecord(
+        dir, spec,
+        "merge only folders of the same sweep (--merge " + dir + ")");
+    sources.push_back(dir);
+  }
+  std::vector<size_t> copied(sources.size(), 0);
+  for (const SweepCell& c : cells) {
+    const std::string target = CellDir(out, c);
+    if (CellDone(target)) continue;
+    std::optional<size_t> done_in, failed_in;
+    for (size_t k = 0; k < sources.size() && !done_in; ++k) {
+      const std::string dir = CellDir(sources[k], c);
+      if (CellDone(dir)) {
+        done_in = k;
+      } else if (!failed_in && fs::exists(fs::path(dir) / "error.txt")) {
+        failed_in = k;
+      }
+    }
+    std::optional<size_t> source = done_in;
+    if (!source && failed_in && !fs::exists(fs::path(target) / "error.txt")) {
+      source = failed_in;
+    }
+    if (!source) continue;
+    const fs::path temporary =
+        fs::path(out) / "cells" / ("." + c.id + ".merging");
+    fs::remove_all(temporary);
+    fs::create_directories(temporary.parent_path());
+    fs::copy(CellDir(sources[*source], c), temporary,
+             fs::copy_options::recursive);
+    fs::remove_all(target);
+    fs::rename(temporary, target);
+    ++copied[*source];
+  }
+  if (log != nullptr) {
+    for (size_t k = 0; k < sources.size(); ++k) {
+      *log << "sweep: merge: " << copied[k]
+           << (copied[k] == 1 ? " cell" : " cells") << " from " << sources[k]
+           << std::endl;
+    }
+  }
 }
 
 // "i/N" -> (i, N).
@@ -690,16 +914,18 @@ std::vector<std::string> PlanArguments(const SweepSpec& spec,
 namespace {
 
 // Writes results.csv and the summaries, then the line that counts the
-// cells by status.
-void WriteReportsAndCount(const std::string& dir, const SweepSpec& spec,
-                          const std::vector<SweepCell>& cells,
-                          std::ostream& out) {
+// cells by status. Returns kExitOk when every cell is ok, else
+// kExitSweepIncomplete.
+int WriteReportsAndCount(const std::string& dir, const SweepSpec& spec,
+                         const std::vector<SweepCell>& cells,
+                         std::ostream& out) {
   const std::vector<CellOutcome> outcomes = WriteReports(dir, spec, cells);
   size_t counts[3] = {0, 0, 0};
   for (const CellOutcome& o : outcomes) ++counts[static_cast<int>(o.status)];
   out << "sweep: " << cells.size() << " cells: " << counts[0] << " ok, "
       << counts[1] << " failed, " << counts[2] << " missing; "
       << (fs::path(dir) / "results.csv").string() << "\n";
+  return counts[0] == cells.size() ? kExitOk : kExitSweepIncomplete;
 }
 
 }  // namespace
@@ -708,6 +934,9 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
   if (args.jobs < 1) {
     throw InputError("--jobs: " + std::to_string(args.jobs) +
                      " is out of range (accepted: 1 or more)");
+  }
+  if (!args.merge && !args.merge_from.empty()) {
+    throw InputError("shard folders to gather are given with --merge DIR...");
   }
   if (args.merge && !args.shard.empty()) {
     throw InputError("--merge gathers every cell: it takes no --shard");
@@ -727,6 +956,9 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
   }
 
   if (args.list) {
+    // As a run does (every cell, not only the shard's): --list is how a
+    // sweep is checked before it is submitted.
+    ValidateSweepCells(spec, cells);
     for (const SweepCell* c : selected) {
       out << c->id << " " << CellOverrides(*c) << "\n";
     }
@@ -736,8 +968,9 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
 
   if (args.merge) {
     RecordOrCheckSweep(args.out, spec, cells);
-    WriteReportsAndCount(args.out, spec, cells, out);
-    return kExitOk;
+    GatherCells(args.merge_from, args.out, spec, cells,
+                args.quiet ? nullptr : &err);
+    return WriteReportsAndCount(args.out, spec, cells, out);
   }
 
   // Everything is checked before anything runs.
@@ -776,7 +1009,10 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
           ? std::max(1, static_cast<int>(std::thread::hardware_concurrency()) /
                             args.jobs)
           : 0;
-  auto worker = [&] {
+  const size_t threads =
+      std::min<size_t>(static_cast<size_t>(args.jobs), todo.size());
+  CellGroups groups(threads);
+  auto worker = [&](size_t t) {
     while (true) {
       const size_t k = next++;
       if (k >= todo.size()) return;
@@ -784,7 +1020,8 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
       const auto start = std::chrono::steady_clock::now();
       std::string what;
       try {
-        what = RunCell(binary, spec, c, CellDir(args.out, c), cell_threads);
+        what = RunCell(binary, spec, c, CellDir(args.out, c), cell_threads,
+                       groups.slot(t));
       } catch (...) {
         std::lock_guard<std::mutex> lock(mutex);
         if (!first_exception) first_exception = std::current_exception();
@@ -809,10 +1046,8 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
       }
     }
   };
-  const size_t threads =
-      std::min<size_t>(static_cast<size_t>(args.jobs), todo.size());
   std::vector<std::thread> pool;
-  for (size_t t = 0; t < threads; ++t) pool.emplace_back(worker);
+  for (size_t t = 0; t < threads; ++t) pool.emplace_back(worker, t);
   for (std::thread& t : pool) t.join();
   if (first_exception) std::rethrow_exception(first_exception);
 
@@ -824,9 +1059,9 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
            "reports with: coverwalk sweep "
         << args.sweep_file << " --out " << args.out << " --merge\n";
   } else {
-    WriteReportsAndCount(args.out, spec, cells, out);
+    (void)WriteReportsAndCount(args.out, spec, cells, out);
   }
-  return failed > 0 ? kExitFailure : kExitOk;
+  return failed > 0 ? kExitSweepIncomplete : kExitOk;
 }
 
 void RegisterSweepCommand(CLI::App& app, CommandAction* action) {
@@ -842,13 +1077,23 @@ void RegisterSweepCommand(CLI::App& app, CommandAction* action) {
                   "Sweep folder: DIR/cells/<id>/ per cell, results.csv, "
                   "summary.md, summary.csv, sweep.json");
   sub->add_option("-j,--jobs", args->jobs, "Cells run at once (default 1)");
-  sub->add_flag("--list", args->list, "Print the cells and exit");
+  sub->add_flag("--list", args->list,
+                "Check every cell's overrides, print the cells and exit");
   sub->add_option("--shard", args->shard,
-                  "Run only the cells with index % N == i (i/N)");
-  sub->add_flag("--merge", args->merge,
-                "Run nothing: gather the cells' summaries into the reports");
+                  "Run only the cells with index % N == i (i/N, 0-based: "
+                  "0 <= i < N)");
+  CLI::Option* merge =
+      sub->add_option("--merge", args->merge_from,
+                      "Run nothing: gather the cells of --out and of each "
+                      "shard folder DIR into --out and write the reports "
+                      "(exit 4 while cells are missing or failed)")
+          ->expected(0, CLI::detail::expected_max_vector_size)
+          ->type_name("[DIR]");
   sub->add_flag("-q,--quiet", args->quiet, "No progress lines on stderr");
-  sub->callback([args, action] {
+  sub->callback([args, action, merge] {
+    // A bare --merge gives one empty value.
+    args->merge = merge->count() > 0;
+    std::erase(args->merge_from, std::string());
     *action = [args] { return RunSweep(*args, std::cout, std::cerr); };
   });
 }

@@ -1,6 +1,7 @@
 // The reports built from plan runs: the summary.json reader, `coverwalk
 // table` on hand-written summaries, and `coverwalk sweep` (cell order,
-// validation before running, reports from the cells' files, a failing cell,
+// validation before running and at --list, reports from the cells' files, a
+// failing cell, shard folders merged, children that die with the sweep,
 // resume after SIGKILL, shards + merge). The end-to-end sweep tests run the
 // real `plan` on configs/cubes.yaml and are skipped while the binary has no
 // `plan` verb.
@@ -16,6 +17,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -561,6 +563,28 @@ TEST(Sweep, UnknownConfigKeyExitsWith2BeforeRunningAnything) {
   EXPECT_FALSE(fs::exists(dir.path() / "out"));
 }
 
+TEST(Sweep, ListChecksEveryCellAsARunDoesAndExitsWith2OnABadKeyOrValue) {
+  TempDir dir;
+  const std::string values = WriteSweep(dir, "  planner.k: [5, -1]\n");
+  const RunResult bad = Coverwalk("sweep " + ShellQuote(values) + " --list");
+  EXPECT_EQ(bad.exit_code, 2) << Describe(bad);
+  EXPECT_TRUE(Contains(bad.err, "cell 001 (planner.k=-1)")) << Describe(bad);
+  EXPECT_EQ(bad.out, "") << "no cell is listed when one is bad";
+  // Every cell, as a run checks them, not only the shard's: cell 001 is in
+  // shard 1/2, not 0/2.
+  const RunResult shard =
+      Coverwalk("sweep " + ShellQuote(values) + " --list --shard 0/2");
+  EXPECT_EQ(shard.exit_code, 2) << Describe(shard);
+  EXPECT_TRUE(Contains(shard.err, "cell 001 (planner.k=-1)"))
+      << Describe(shard);
+  const std::string keys = WriteSweep(dir, "  planner.kk: [5]\n", "keys.yaml");
+  const RunResult key = Coverwalk("sweep " + ShellQuote(keys) + " --list");
+  EXPECT_EQ(key.exit_code, 2) << Describe(key);
+  EXPECT_TRUE(Contains(key.err, "cell 000 (planner.kk=5)")) << Describe(key);
+  EXPECT_TRUE(Contains(key.err, "planner.kk")) << Describe(key);
+  EXPECT_EQ(key.out, "");
+}
+
 TEST(Sweep, MergeReportsEveryCellFromItsFiles) {
   TempDir dir;
   const std::string file =
@@ -581,7 +605,8 @@ TEST(Sweep, MergeReportsEveryCellFromItsFiles) {
             "exit code 1\nlast lines of log.txt:\nsomething, broke\n");
   const RunResult run = Coverwalk("sweep " + ShellQuote(file) + " --out " +
                                   ShellQuote(out.string()) + " --merge");
-  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  // The reports are written, and the exit code says they are incomplete.
+  ASSERT_EQ(run.exit_code, 4) << Describe(run);
   EXPECT_TRUE(Contains(run.out, "6 cells: 4 ok, 1 failed, 1 missing"))
       << Describe(run);
   const auto rows = ReadCsv(out / "results.csv");
@@ -620,10 +645,11 @@ TEST(Sweep, AChangedSweepFileIsDetectedNamingTheChange) {
   TempDir dir;
   const std::string out = dir.File("out");
   const std::string file = WriteSweep(dir, "  planner.k: [5, 10]\n");
-  ASSERT_EQ(
-      Coverwalk("sweep " + ShellQuote(file) + " --out " + ShellQuote(out) + " --merge")
-          .exit_code,
-      0);
+  // Records the sweep (both cells missing: exit 4).
+  ASSERT_EQ(Coverwalk("sweep " + ShellQuote(file) + " --out " +
+                      ShellQuote(out) + " --merge")
+                .exit_code,
+            4);
   WriteSweep(dir, "  planner.k: [5, 10, 20]\n");
   RunResult run =
       Coverwalk("sweep " + ShellQuote(file) + " --out " + ShellQuote(out) + " --merge");
@@ -666,7 +692,7 @@ std::string WriteFakePlan(const TempDir& dir) {
   return path;
 }
 
-TEST(Sweep, AFailedCellIsRecordedAndDoesNotStopTheOthers) {
+TEST(Sweep, AFailedCellIsRecordedDoesNotStopTheOthersAndExitsWith4) {
   TempDir dir;
   const std::string file = WriteSweep(dir, "  planner.k: [5, 10, 20]\n");
   SweepArgs args;
@@ -677,7 +703,9 @@ TEST(Sweep, AFailedCellIsRecordedAndDoesNotStopTheOthers) {
   args.binary = WriteFakePlan(dir);
   std::ostringstream out;
   std::ostringstream err;
-  EXPECT_EQ(RunSweep(args, out, err), 1) << out.str() << err.str();
+  // 4, "some cells failed", not 1 (an unexpected failure).
+  EXPECT_EQ(RunSweep(args, out, err), 4) << out.str() << err.str();
+  EXPECT_EQ(kExitSweepIncomplete, 4);
   const fs::path cells = dir.path() / "out" / "cells";
   EXPECT_TRUE(fs::exists(cells / "000" / "summary.json"));
   EXPECT_TRUE(fs::exists(cells / "002" / "summary.json"));
@@ -693,13 +721,290 @@ TEST(Sweep, AFailedCellIsRecordedAndDoesNotStopTheOthers) {
   EXPECT_EQ(rows[1].at("error"), "exit code 2: error: k=10 is not allowed");
   EXPECT_EQ(rows[2].at("status"), "ok");
   // A rerun runs the failed cell only.
-  EXPECT_EQ(RunSweep(args, out, err), 1);
+  EXPECT_EQ(RunSweep(args, out, err), 4);
   EXPECT_EQ(ReadAll(cells / "000" / "runs.txt"), "run\n");
   EXPECT_EQ(ReadAll(cells / "001" / "runs.txt"), "run\nrun\n");
   EXPECT_EQ(CountOccurrences(ReadAll(cells / "001" / "log.txt"),
                              "# coverwalk sweep: attempt"),
             2u);
   EXPECT_EQ(ReadAll(cells / "002" / "runs.txt"), "run\n");
+}
+
+// Runs shard `shard` of `file` into `out` with the fake plan; returns the
+// exit code.
+int RunShard(const std::string& file, const std::string& out,
+             const std::string& shard, const std::string& binary) {
+  SweepArgs args;
+  args.sweep_file = file;
+  args.out = out;
+  args.shard = shard;
+  args.quiet = true;
+  args.binary = binary;
+  std::ostringstream stdout_text, stderr_text;
+  return RunSweep(args, stdout_text, stderr_text);
+}
+
+TEST(Sweep, MergeGathersShardFoldersIntoOutAndExitsWith4UntilNoCellIsMissing) {
+  TempDir dir;
+  // Cells 000 (k=5), 001 (k=10, fails), 002 (k=20), 003 (k=30).
+  const std::string file = WriteSweep(dir, "  planner.k: [5, 10, 20, 30]\n");
+  const std::string plan = WriteFakePlan(dir);
+  const std::string a = dir.File("shard0");
+  const std::string b = dir.File("shard1");
+  ASSERT_EQ(RunShard(file, a, "0/2", plan), 0);  // 000, 002
+  ASSERT_EQ(RunShard(file, b, "1/2", plan), 4);  // 001 failed, 003
+  const std::string merged = dir.File("merged");
+  const std::string merge = "sweep " + ShellQuote(file) + " --out " +
+                            ShellQuote(merged) + " --quiet --merge ";
+
+  // One shard's folder: the other shard's cells are missing, exit 4.
+  RunResult run = Coverwalk(merge + ShellQuote(a));
+  EXPECT_EQ(run.exit_code, 4) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "4 cells: 2 ok, 0 failed, 2 missing"))
+      << Describe(run);
+
+  // Both: every cell is there, the failed one with its error; still 4.
+  run = Coverwalk(merge + ShellQuote(a) + " " + ShellQuote(b));
+  EXPECT_EQ(run.exit_code, 4) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "4 cells: 3 ok, 1 failed, 0 missing"))
+      << Describe(run);
+  auto rows = ReadCsv(fs::path(merged) / "results.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[1].at("status"), "failed");
+  EXPECT_EQ(rows[1].at("error"), "exit code 2: error: k=10 is not allowed");
+  for (const char* id : {"000", "002", "003"}) {
+    EXPECT_TRUE(fs::exists(fs::path(merged) / "cells" / id / "summary.json"))
+        << id;
+  }
+
+  // The failed cell rerun into its shard's folder; merged again (the folder
+  // gathered into may be named among the sources): 0.
+  {
+    SweepArgs args;
+    args.sweep_file = file;
+    args.out = b;
+    args.shard = "1/2";
+    args.quiet = true;
+    // Succeeds for every k.
+    args.binary = dir.Write("ok_plan.sh",
+                            "#!/bin/sh\nwhile [ $# -gt 0 ]; do\n  [ \"$1\" = "
+                            "--out ] && out=\"$2\"\n  shift\ndone\ncat > "
+                            "\"$out/summary.json\" <<'EOF'\n" +
+                                SummaryJson(FakeRun{}) + "EOF\n");
+    fs::permissions(args.binary, fs::perms::owner_all);
+    std::ostringstream o, e;
+    ASSERT_EQ(RunSweep(args, o, e), 0) << o.str() << e.str();
+  }
+  run = Coverwalk(merge + ShellQuote(merged) + " " + ShellQuote(a) + " " +
+                  ShellQuote(b));
+  EXPECT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "4 cells: 4 ok, 0 failed, 0 missing"))
+      << Describe(run);
+  rows = ReadCsv(fs::path(merged) / "results.csv");
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[1].at("status"), "ok");
+  // No temporary folders are left behind.
+  size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(fs::path(merged) / "cells")) {
+    EXPECT_NE(e.path().filename().string()[0], '.') << e.path();
+    ++entries;
+  }
+  EXPECT_EQ(entries, 4u);
+}
+
+TEST(Sweep, MergeRejectsAFolderThatIsNotAShardOfTheSameSweep) {
+  TempDir dir;
+  const std::string file = WriteSweep(dir, "  planner.k: [5, 10]\n");
+  const std::string other =
+      WriteSweep(dir, "  planner.k: [5, 20]\n", "other.yaml");
+  const std::string plan = WriteFakePlan(dir);
+  ASSERT_EQ(RunShard(other, dir.File("other"), "0/2", plan), 0);
+  const std::string merge = "sweep " + ShellQuote(file) + " --out " +
+                            ShellQuote(dir.File("merged")) + " --merge ";
+  RunResult run = Coverwalk(merge + ShellQuote(dir.File("other")));
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err,
+                       "parameter planner.k had values [5, 20], now "
+                       "[5, 10]"))
+      << Describe(run);
+  run = Coverwalk(merge + ShellQuote(dir.File("nowhere")));
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(
+      Contains(run.err, "--merge: " + dir.File("nowhere") + ": no such folder"))
+      << Describe(run);
+  fs::create_directories(dir.path() / "plain");
+  run = Coverwalk(merge + ShellQuote(dir.File("plain")));
+  EXPECT_EQ(run.exit_code, 2) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "not a sweep folder (no sweep.json"))
+      << Describe(run);
+}
+
+// ------------------------------------------------ children die with a sweep
+
+// State (field 3 of /proc/<pid>/stat) and start time (field 22, which tells
+// a reused pid apart); nullopt when there is no such process.
+struct ProcessStat {
+  char state = 0;
+  unsigned long long start = 0;
+};
+
+std::optional<ProcessStat> ReadProcessStat(pid_t pid) {
+  std::ifstream in("/proc/" + std::to_string(pid) + "/stat");
+  std::string text;
+  std::getline(in, text);
+  const size_t name_end = text.rfind(')');  // the name may hold spaces
+  if (name_end == std::string::npos) return std::nullopt;
+  std::istringstream fields(text.substr(name_end + 1));
+  ProcessStat stat;
+  fields >> stat.state;
+  std::string skipped;
+  for (int field = 4; field < 22; ++field) fields >> skipped;
+  fields >> stat.start;
+  if (!fields) return std::nullopt;
+  return stat;
+}
+
+// A process that has ended may stay a zombie until whoever inherited it
+// reaps it: that counts as gone.
+bool Running(pid_t pid, const ProcessStat& when_started) {
+  const std::optional<ProcessStat> now = ReadProcessStat(pid);
+  return now && now->start == when_started.start && now->state != 'Z' &&
+         now->state != 'X';
+}
+
+// Waits up to 20 s for `path` to hold a pid that runs; 0 when none does.
+pid_t WaitForPidFile(const fs::path& path) {
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (std::chrono::steady_clock::now() < deadline) {
+    std::istringstream text(ReadAll(path));
+    pid_t pid = 0;
+    if (text >> pid && pid > 0 && ReadProcessStat(pid)) return pid;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return 0;
+}
+
+// Waits up to 5 s for `pid` to end.
+bool EndsWithinSeconds(pid_t pid, const ProcessStat& when_started) {
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (Running(pid, when_started)) {
+    if (std::chrono::steady_clock::now() > deadline) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  return true;
+}
+
+// RunSweep(args) in a forked copy of this test, in its own process group;
+// returns its pid. (The fake plan needs SweepArgs::binary, which the command
+// line does not offer.)
+pid_t StartSweepProcess(const SweepArgs& args) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    setpgid(0, 0);
+    std::ostringstream out, err;
+    int code = 1;
+    try {
+      code = RunSweep(args, out, err);
+    } catch (...) {
+    }
+    _exit(code);  // no destructors: the TempDir belongs to the test
+  }
+  setpgid(pid, pid);
+  return pid;
+}
+
+// A fake plan that writes its pid to <out>/plan.pid and then runs
+// `then` (shell text) for much longer than the test waits.
+std::string WriteSlowPlan(const TempDir& dir, const std::string& then) {
+  const std::string path = dir.Write(
+      "slow_plan.sh",
+      "#!/bin/sh\n"
+      "while [ $# -gt 0 ]; do [ \"$1\" = --out ] && out=\"$2\"; shift; done\n"
+      "echo $$ > \"$out/plan.pid.tmp\" && mv \"$out/plan.pid.tmp\" "
+      "\"$out/plan.pid\"\n" +
+          then + "\n");
+  fs::permissions(path, fs::perms::owner_all);
+  return path;
+}
+
+TEST(SweepProcesses, APlanBinaryThatCannotStartIsAnUnexpectedFailure) {
+  TempDir dir;
+  SweepArgs args;
+  args.sweep_file = WriteSweep(dir, "  planner.k: [5]\n");
+  args.out = dir.File("out");
+  args.quiet = true;
+  args.binary = dir.File("no_such_plan");
+  std::ostringstream out, err;
+  try {
+    RunSweep(args, out, err);
+    ADD_FAILURE() << "RunSweep returned";
+  } catch (const InputError& e) {
+    ADD_FAILURE() << "not bad input: " << e.what();
+  } catch (const std::runtime_error& e) {
+    EXPECT_TRUE(Contains(e.what(), "cannot start " + args.binary +
+                                       ": No such file or directory"))
+        << e.what();
+  }
+}
+
+TEST(SweepProcesses, SigkillOfTheSweepKillsThePlanItIsRunning) {
+  TempDir dir;
+  SweepArgs args;
+  args.sweep_file = WriteSweep(dir, "  planner.k: [5]\n");
+  args.out = dir.File("out");
+  args.quiet = true;
+  args.binary = WriteSlowPlan(dir, "exec sleep 60");
+  const pid_t sweep = StartSweepProcess(args);
+  const pid_t plan = WaitForPidFile(dir.path() / "out/cells/000/plan.pid");
+  const std::optional<ProcessStat> plan_stat = ReadProcessStat(plan);
+  kill(sweep, SIGKILL);  // the sweep alone, not its group
+  int status = 0;
+  waitpid(sweep, &status, 0);
+  ASSERT_NE(plan, 0) << "the cell's plan did not start within 20 s";
+  ASSERT_TRUE(plan_stat.has_value());
+  const bool ended = EndsWithinSeconds(plan, *plan_stat);
+  if (!ended) kill(plan, SIGKILL);
+  EXPECT_TRUE(ended) << "plan " << plan << " outlived the SIGKILLed sweep";
+}
+
+TEST(SweepProcesses, SigtermOfTheSweepReachesEverythingItsCellsStarted) {
+  TempDir dir;
+  SweepArgs args;
+  args.sweep_file = WriteSweep(dir, "  planner.k: [5, 10]\n");
+  args.out = dir.File("out");
+  args.jobs = 2;
+  args.quiet = true;
+  // plan starts a child of its own (as plan starts the plot script).
+  args.binary = WriteSlowPlan(
+      dir,
+      "sleep 60 &\n"
+      "echo $! > \"$out/child.pid.tmp\" && mv \"$out/child.pid.tmp\" "
+      "\"$out/child.pid\"\n"
+      "wait");
+  const pid_t sweep = StartSweepProcess(args);
+  std::vector<pid_t> pids;
+  for (const char* id : {"000", "001"}) {
+    for (const char* file : {"plan.pid", "child.pid"}) {
+      pids.push_back(WaitForPidFile(dir.path() / "out" / "cells" / id / file));
+    }
+  }
+  std::vector<std::optional<ProcessStat>> stats;
+  for (const pid_t pid : pids) stats.push_back(ReadProcessStat(pid));
+  kill(sweep, SIGTERM);  // the sweep alone, not its group
+  int status = 0;
+  waitpid(sweep, &status, 0);
+  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM)
+      << "the sweep should die of the signal, status " << status;
+  for (size_t i = 0; i < pids.size(); ++i) {
+    ASSERT_NE(pids[i], 0) << "process " << i << " did not start within 20 s";
+    ASSERT_TRUE(stats[i].has_value());
+    const bool ended = EndsWithinSeconds(pids[i], *stats[i]);
+    if (!ended) kill(pids[i], SIGKILL);
+    EXPECT_TRUE(ended) << (i % 2 == 0 ? "plan " : "plan's child ") << pids[i]
+                       << " outlived the sweep";
+  }
 }
 
 // ----------------------------------------------- sweep with the real `plan`
@@ -747,8 +1052,8 @@ TEST(SweepWithPlan, ResumesAfterSigkillRunningEachCellOnceAndShardsMerge) {
   const std::string out = dir.File("single");
   const fs::path cells = fs::path(out) / "cells";
 
-  // Kill the whole process group (sweep and its plan child) once the first
-  // cell has finished.
+  // Kill the sweep's process group once the first cell has finished (its
+  // plan child, in a group of its own, dies with it: SweepProcesses).
   const pid_t pid =
       StartInOwnGroup({"sweep", file, "--out", out, "--jobs", "1"});
   const auto deadline =
