@@ -103,6 +103,21 @@ void WritePostmanSolutionFields(const PostmanSolution& s, JsonWriter* json) {
     j.EndObject();
   }
   j.EndArray();
+  if (s.cgl.rounds > 0) {
+    j.Key("cgl").BeginObject();
+    j.Field("rounds", s.cgl.rounds);
+    j.Field("setup_seconds", s.cgl.setup_seconds);
+    j.Field("resolve_pivots", s.cgl.resolve_pivots);
+    j.Field("cuts_generated", s.cgl.cuts_generated);
+    j.Field("cuts_rejected", s.cgl.cuts_rejected);
+    for (int g = 0; g < kCglGenerators; ++g) {
+      j.Key(CglGeneratorName(g)).BeginObject();
+      j.Field("seconds", s.cgl.generator_seconds[static_cast<size_t>(g)]);
+      j.Field("cuts", s.cgl.generator_cuts[static_cast<size_t>(g)]);
+      j.EndObject();
+    }
+    j.EndObject();
+  }
   j.EndObject();
 }
 
@@ -153,6 +168,12 @@ int RunSolve(const SolveArgs& args, std::ostream& out) {
                      " is out of range (accepted: 0 <= gap < 1, e.g. 0.01 "
                      "for 1%)");
   }
+  if (args.threads < 0) {
+    throw InputError("--threads: " + std::to_string(args.threads) +
+                     " is out of range (accepted: threads >= 0, 0 = all "
+                     "cores)");
+  }
+  options.cgl.threads = args.threads;
   options.search.time_limit_seconds = args.time_limit;
   options.search.relative_gap = args.gap;
   options.search.verbosity = args.quiet ? 0 : 1;
@@ -238,6 +259,10 @@ void RegisterSolveCommand(CLI::App& app, CommandAction* action) {
       "--set", args->overrides,
       "Override a solver option, e.g. --set solver.parity_cuts=false "
       "(repeatable; the solver: section of a config)");
+  sub->add_option("--threads", args->threads,
+                  "Threads for the search's parallel parts (0 = all cores; "
+                  "results do not depend on it)")
+      ->capture_default_str();
   sub->add_flag("-q,--quiet", args->quiet, "No progress lines on stderr");
   sub->callback([args, action] {
     *action = [args] { return RunSolve(*args, std::cout); };

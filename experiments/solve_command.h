@@ -36,6 +36,9 @@ struct SolveArgs {
   // solver.key=value overrides (experiment_config.h's solver section),
   // applied before --lp, --time-limit and --gap.
   std::vector<std::string> overrides;
+  // Threads for the parallel parts of the search (Cgl's generators); the
+  // results do not depend on it. 0 = all cores.
+  int threads = 0;
   bool quiet = false;
 };
 

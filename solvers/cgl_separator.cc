@@ -13,17 +13,23 @@
 #include <OsiCuts.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <memory>
 #include <sstream>
 #include <utility>
 #include <vector>
 
 #include "core/check.h"
 #include "core/errors.h"
+#include "core/parallel_for.h"
 
 namespace coverwalk {
 
 namespace {
+
+// Generator indices of CglSeparatorStats::generator_*.
+enum : int { kGomory, kMir, kTwomir, kZeroHalf, kKnapsack, kClique };
 
 double ToCoin(double v) {
   if (v == kLpInfinity) return COIN_DBL_MAX;
@@ -77,6 +83,9 @@ bool CglSeparatorOptions::IsValid(std::string* error) const {
     out << "max_dynamism = " << max_dynamism << " must be >= 1";
     return fail(out.str());
   }
+  if (threads < 0) {
+    return fail("threads = " + std::to_string(threads) + " must be >= 0");
+  }
   if (max_rounds < 0) {
     return fail("max_rounds = " + std::to_string(max_rounds) + " must be >= 0");
   }
@@ -91,6 +100,13 @@ CglSeparator::CglSeparator(const CglSeparatorOptions& options)
 
 CglSeparator::~CglSeparator() = default;
 
+const char* CglGeneratorName(int generator) {
+  static const char* const kNames[] = {"gomory",    "mir",      "twomir",
+                                       "zero_half", "knapsack", "clique"};
+  return generator >= 0 && generator < kCglGenerators ? kNames[generator]
+                                                       : "unknown";
+}
+
 void CglSeparator::DoSeparate(const SeparationContext& context,
                               std::vector<LpRow>* cuts) {
   if (context.depth > 0) return;  // root only (see the header)
@@ -102,6 +118,7 @@ void CglSeparator::DoSeparate(const SeparationContext& context,
                static_cast<int32_t>(context.integer.size()) == n,
            "CglSeparator: the point and the integer marks must cover the LP");
 
+  const auto setup_start = std::chrono::steady_clock::now();
   OsiClpSolverInterface si;
   si.messageHandler()->setLogLevel(0);
   si.getModelPtr()->setLogLevel(0);
@@ -158,12 +175,14 @@ void CglSeparator::DoSeparate(const SeparationContext& context,
     std::copy(activity.begin(), activity.end(), rows);
   }
 
+  stats_.setup_seconds += std::chrono::duration<double>(
+                             std::chrono::steady_clock::now() - setup_start)
+                             .count();
   CglTreeInfo info;
   info.level = 0;
   info.pass = context.round;
   info.formulation_rows = lp.num_rows();
   info.inTree = false;
-  OsiCuts generated;
   bool any_binary = false;
   for (int32_t j = 0; j < n; ++j) {
     if (context.integer[static_cast<size_t>(j)] && lp.col_lo(j) >= 0.0 &&
@@ -172,34 +191,81 @@ void CglSeparator::DoSeparate(const SeparationContext& context,
       break;
     }
   }
-  if (has_basis && options_.gomory) {
-    CglGomory gomory;
-    gomory.setLimitAtRoot(1000);
-    gomory.setLimit(1000);
-    gomory.generateCuts(si, generated, info);
+  // The generators of this round, in a fixed order; each writes only its
+  // own OsiCuts, so the merged list does not depend on the thread count.
+  struct Job {
+    int kind;
+    OsiCuts cuts;
+    double seconds = 0.0;
+  };
+  std::vector<Job> jobs;
+  if (has_basis && options_.gomory) jobs.push_back({kGomory, {}, 0.0});
+  if (options_.mixed_integer_rounding) jobs.push_back({kMir, {}, 0.0});
+  if (has_basis && options_.two_step_mir) jobs.push_back({kTwomir, {}, 0.0});
+  if (options_.zero_half) jobs.push_back({kZeroHalf, {}, 0.0});
+  if (any_binary && options_.knapsack_cover) jobs.push_back({kKnapsack, {}, 0.0});
+  if (any_binary && options_.clique) jobs.push_back({kClique, {}, 0.0});
+  // With threads, every job but the first works on its own clone of the
+  // solver (generators may use and change its factorisation).
+  const int threads = std::min<int>(ResolveThreadCount(options_.threads),
+                                    static_cast<int>(jobs.size()));
+  std::vector<std::unique_ptr<OsiSolverInterface>> clones(jobs.size());
+  if (threads > 1) {
+    for (size_t k = 1; k < jobs.size(); ++k) clones[k].reset(si.clone());
   }
-  if (options_.mixed_integer_rounding) {
-    CglMixedIntegerRounding2 mir;
-    mir.generateCuts(si, generated, info);
-  }
-  if (has_basis && options_.two_step_mir) {
-    CglTwomir twomir;
-    twomir.generateCuts(si, generated, info);
-  }
-  if (options_.zero_half) {
-    CglZeroHalf zero_half;
-    zero_half.refreshSolver(&si);
-    zero_half.generateCuts(si, generated, info);
-  }
-  if (any_binary && options_.knapsack_cover) {
-    CglKnapsackCover knapsack;
-    knapsack.generateCuts(si, generated, info);
-  }
-  if (any_binary && options_.clique) {
-    CglClique clique;
-    clique.setStarCliqueReport(false);
-    clique.setRowCliqueReport(false);
-    clique.generateCuts(si, generated, info);
+  ParallelFor(static_cast<int>(jobs.size()), threads, [&](int k) {
+    Job& job = jobs[static_cast<size_t>(k)];
+    const OsiSolverInterface& solver =
+        clones[static_cast<size_t>(k)] ? *clones[static_cast<size_t>(k)] : si;
+    const auto start = std::chrono::steady_clock::now();
+    switch (job.kind) {
+      case kGomory: {
+        CglGomory gomory;
+        gomory.setLimitAtRoot(1000);
+        gomory.setLimit(1000);
+        gomory.generateCuts(solver, job.cuts, info);
+        break;
+      }
+      case kMir: {
+        CglMixedIntegerRounding2 mir;
+        mir.generateCuts(solver, job.cuts, info);
+        break;
+      }
+      case kTwomir: {
+        CglTwomir twomir;
+        twomir.generateCuts(solver, job.cuts, info);
+        break;
+      }
+      case kZeroHalf: {
+        CglZeroHalf zero_half;
+        zero_half.refreshSolver(const_cast<OsiSolverInterface*>(&solver));
+        zero_half.generateCuts(solver, job.cuts, info);
+        break;
+      }
+      case kKnapsack: {
+        CglKnapsackCover knapsack;
+        knapsack.generateCuts(solver, job.cuts, info);
+        break;
+      }
+      case kClique: {
+        CglClique clique;
+        clique.setStarCliqueReport(false);
+        clique.setRowCliqueReport(false);
+        clique.generateCuts(solver, job.cuts, info);
+        break;
+      }
+    }
+    job.seconds = std::chrono::duration<double>(
+                      std::chrono::steady_clock::now() - start)
+                      .count();
+  });
+  OsiCuts generated;
+  for (Job& job : jobs) {
+    stats_.generator_seconds[static_cast<size_t>(job.kind)] += job.seconds;
+    stats_.generator_cuts[static_cast<size_t>(job.kind)] += job.cuts.sizeRowCuts();
+    for (int i = 0; i < job.cuts.sizeRowCuts(); ++i) {
+      generated.insert(job.cuts.rowCut(i));
+    }
   }
 
   // Filter by efficacy and dynamism at the backend's point.

@@ -29,6 +29,7 @@
 // efficacious `max_cuts_per_round` are returned.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -49,9 +50,17 @@ struct CglSeparatorOptions {
   double max_dynamism = 1e7;           // max |a| / min |a|, >= 1
   // Calls (root cut rounds) after which the separator stops. >= 0.
   int32_t max_rounds = 50;
+  // Threads for the generators of one round (each on its own copy of the
+  // LP); the cuts are merged in generator order, so they do not depend on
+  // it. 0 = the hardware's count. >= 0.
+  int32_t threads = 1;
 
   bool IsValid(std::string* error) const;
 };
+
+// Gomory, MIR, Twomir, zero-half, knapsack cover, clique.
+inline constexpr int kCglGenerators = 6;
+const char* CglGeneratorName(int generator);  // "gomory", "mir", ...
 
 struct CglSeparatorStats {
   int64_t rounds = 0;
@@ -59,6 +68,11 @@ struct CglSeparatorStats {
   int64_t resolve_pivots = 0;   // pivots they took (0 when bases agree)
   int64_t cuts_generated = 0;   // by Cgl, before the filters
   int64_t cuts_rejected = 0;    // by the efficacy and dynamism filters
+  double setup_seconds = 0.0;   // copying the LP in and re-solving it
+  // Per generator (index order of CglGeneratorName): wall seconds in
+  // generateCuts and cuts generated.
+  std::array<double, kCglGenerators> generator_seconds{};
+  std::array<int64_t, kCglGenerators> generator_cuts{};
 };
 
 class CglSeparator final : public CutSeparator {

@@ -362,6 +362,7 @@ PostmanSolution SolveApproximatePostman(const CoverageGraph& graph,
       1e-3, options.search.time_limit_seconds - SecondsSince(start));
   s.search = RunSearch(layout.problem, &callbacks, separators.list(), options,
                        search, nullptr);
+  if (separators.cgl) s.cgl = separators.cgl->cgl_stats();
   s.status = StatusOfSearch(s.search);
   s.bound = s.search.bound;
   if (!s.search.has_solution) {
@@ -472,6 +473,7 @@ PostmanSolution SolveExactPostman(const CoverageGraph& graph,
   s.search = RunSearch(layout.problem, &callbacks, list, options, search,
                        have_incumbent ? &incumbent : nullptr);
   s.search_seconds = SecondsSince(search_start);
+  if (separators.cgl) s.cgl = separators.cgl->cgl_stats();
   s.ip1_stage_seconds = approximate == &approx_storage ? ip1_stage_seconds : 0.0;
   s.separation = callbacks.stats();
   s.status = StatusOfSearch(s.search);

@@ -121,6 +121,7 @@ struct PostmanSolution {
   PostmanPresolveResult presolve;
   BranchAndCutResult search;
   ConnectivitySeparatorStats separation;  // exact mode
+  CglSeparatorStats cgl;                  // when cgl_cuts
   double presolve_seconds = 0.0;
   double seconds = 0.0;  // whole solve, including the approximate
                          // incumbent of exact mode

@@ -10,7 +10,8 @@ packages=(
   libceres-dev coinor-libipopt-dev libsuitesparse-dev libeigen3-dev
   libembree-dev libfcl-dev libassimp-dev libgtest-dev
   # helpers (see third_party_notes/)
-  coinor-libclp-dev coinor-libcbc-dev libyaml-cpp-dev libcli11-dev
+  coinor-libclp-dev coinor-libcbc-dev coinor-libcgl-dev coinor-libosi-dev
+  libyaml-cpp-dev libcli11-dev
   libnanoflann-dev libboost-graph-dev libbenchmark-dev
   python3-matplotlib  # figures: experiments/scripts/plot_results.py
 )
