@@ -141,8 +141,13 @@ void ReadSolver(ConfigMap& root, PostmanSolverOptions* solver) {
   map->Read("group_cutset_cuts", &solver->connectivity.group_cutset_cuts);
   map->Read("parity_cuts", &solver->parity_cuts);
   map->Read("cgl_cuts", &solver->cgl_cuts);
+  map->Read("ip1_cuts", &solver->ip1_cuts);
   map->Read("ip1_stage_fraction", &solver->ip1_stage_fraction,
             Range::Above(0));
+  int stage_nodes = 0;
+  if (map->Read("ip1_stage_node_limit", &stage_nodes, Range::AtLeast(1))) {
+    solver->ip1_stage_node_limit = stage_nodes;
+  }
   bool log = solver->search.verbosity > 0;
   if (map->Read("log", &log)) solver->search.verbosity = log ? 1 : 0;
   map->Finish();
@@ -725,7 +730,9 @@ std::string ExperimentConfigYaml(const ExperimentConfig& config,
   y.Key(2, "group_cutset_cuts", Bool(s.connectivity.group_cutset_cuts));
   y.Key(2, "parity_cuts", Bool(s.parity_cuts));
   y.Key(2, "cgl_cuts", Bool(s.cgl_cuts));
+  y.Key(2, "ip1_cuts", Bool(s.ip1_cuts));
   y.Key(2, "ip1_stage_fraction", FormatNumber(s.ip1_stage_fraction));
+  y.Key(2, "ip1_stage_node_limit", std::to_string(s.ip1_stage_node_limit));
   y.Key(2, "log", Bool(s.search.verbosity > 0));
   return out;
 }

@@ -207,8 +207,10 @@ class ExactCallbacks : public BranchAndCutCallbacks {
 };
 
 // `problem` is copied: the callbacks keep referring to the PostmanMip.
-// The separators of both models besides connectivity, in the order they
-// run after it.
+// The separators of both models besides connectivity. Cgl runs first in a
+// round: it derives its cuts from the LP whose vertex x is, so its copy of
+// the basis re-solves without pivots; rows the others add this round would
+// move that vertex.
 struct ModelSeparators {
   std::unique_ptr<ParitySeparator> parity;
   std::unique_ptr<CglSeparator> cgl;
@@ -221,10 +223,12 @@ struct ModelSeparators {
     }
     if (options.cgl_cuts) cgl = std::make_unique<CglSeparator>(options.cgl);
   }
-  std::vector<CutSeparator*> list() const {
+  // In running order: Cgl, then `connectivity` (may be null), then parity.
+  std::vector<CutSeparator*> list(CutSeparator* connectivity = nullptr) const {
     std::vector<CutSeparator*> out;
-    if (parity) out.push_back(parity.get());
     if (cgl) out.push_back(cgl.get());
+    if (connectivity != nullptr) out.push_back(connectivity);
+    if (parity) out.push_back(parity.get());
     return out;
   }
 };
@@ -289,6 +293,13 @@ bool PostmanSolverOptions::IsValid(std::string* error) const {
   if (!restricted_search.IsValid(error)) return false;
   if (!parity.IsValid(error)) return false;
   if (!cgl.IsValid(error)) return false;
+  if (ip1_stage_node_limit < 1) {
+    if (error != nullptr) {
+      *error = "PostmanSolverOptions: ip1_stage_node_limit = " +
+               std::to_string(ip1_stage_node_limit) + " must be >= 1";
+    }
+    return false;
+  }
   if (!(ip1_stage_fraction > 0.0 && ip1_stage_fraction <= 1.0)) {
     if (error != nullptr) {
       std::ostringstream out;
@@ -356,7 +367,10 @@ PostmanSolution SolveApproximatePostman(const CoverageGraph& graph,
   const PostmanMip layout = BuildApproximatePostmanMip(
       prepared.reduced, prepared.presolve.rows, prepared.original_arc);
   ApproximateCallbacks callbacks(prepared.reduced, layout, options.heuristic);
-  ModelSeparators separators(prepared.reduced, layout, options);
+  PostmanSolverOptions ip1_options = options;
+  ip1_options.parity_cuts = options.parity_cuts && options.ip1_cuts;
+  ip1_options.cgl_cuts = options.cgl_cuts && options.ip1_cuts;
+  ModelSeparators separators(prepared.reduced, layout, ip1_options);
   BranchAndCutOptions search = options.search;
   search.time_limit_seconds = std::max(
       1e-3, options.search.time_limit_seconds - SecondsSince(start));
@@ -406,6 +420,8 @@ PostmanSolution SolveExactPostman(const CoverageGraph& graph,
     PostmanSolverOptions stage = options;
     stage.search.time_limit_seconds =
         options.ip1_stage_fraction * options.search.time_limit_seconds;
+    stage.search.node_limit =
+        std::min(options.search.node_limit, options.ip1_stage_node_limit);
     approx_storage = SolveApproximatePostman(graph, stage);
     approximate = &approx_storage;
   }
@@ -467,8 +483,8 @@ PostmanSolution SolveExactPostman(const CoverageGraph& graph,
   ExactCallbacks callbacks(prepared.reduced, layout, exact_options);
   if (have_incumbent) callbacks.SetBestWalk(incumbent_walk);
   ModelSeparators separators(prepared.reduced, layout, options);
-  std::vector<CutSeparator*> list = {callbacks.separator()};
-  for (CutSeparator* sep : separators.list()) list.push_back(sep);
+  const std::vector<CutSeparator*> list =
+      separators.list(callbacks.separator());
   const auto search_start = Clock::now();
   s.search = RunSearch(layout.problem, &callbacks, list, options, search,
                        have_incumbent ? &incumbent : nullptr);

@@ -60,13 +60,24 @@ struct PostmanSolverOptions {
   // bound) may use at most this fraction of search.time_limit_seconds; the
   // exact search gets what is left. In (0, 1].
   double ip1_stage_fraction = 0.1;
-  // Parity (odd-cut) inequalities (parity_separator.h) in both modes.
+  // ... and at most this many branch-and-bound nodes (>= 1): enough to
+  // solve IP (1) of the Table I roadmaps (<= 240 nodes), while on rural
+  // postman instances, whose IP (1) takes 10^4+ nodes without cuts, the
+  // stage would only eat the exact search's time.
+  int64_t ip1_stage_node_limit = 500;
+  // Parity (odd-cut) inequalities (parity_separator.h) in the exact model.
   bool parity_cuts = true;
   ParitySeparatorOptions parity;
-  // COIN-OR Cgl's general-purpose cuts at the root (cgl_separator.h) in
-  // both modes.
+  // COIN-OR Cgl's general-purpose cuts at the root (cgl_separator.h) in the
+  // exact model.
   bool cgl_cuts = true;
   CglSeparatorOptions cgl;
+  // The two families above also in IP (1) (the approximate mode and the
+  // exact mode's IP (1) stage). Off by default: on the roadmap graphs of
+  // Table I they lift IP (1)'s root bound (ship stern 697.1 -> 705.5) but
+  // make its LPs 2-3x slower, so IP (1) took twice as long (BENCHMARKS.md
+  // "Cuts"); on rural-postman-like instances they are what proves IP (1).
+  bool ip1_cuts = false;
   // Merge identical and drop dominated coverage rows (the arc/node
   // reduction to q0's component always runs).
   bool presolve_rows = true;

@@ -21,7 +21,7 @@
 // and per graph the ratio of our IP (1) time (Clp, with presolve) to CBC's.
 // A value that does not exist prints as "-".
 //
-//   bench_postman [--time-limit S] [--skip-ipopt] [--cbc-exact]
+//   bench_postman [--time-limit S] [--skip-ipopt] [--cbc-exact] [--skip-exact]
 //                 graph.cwg|instance.txt ...
 #include <cmath>
 #include <cstdio>
@@ -86,6 +86,7 @@ int main(int argc, char** argv) {
   double time_limit = 60.0;
   bool ipopt = true;
   bool cbc_exact = false;
+  bool exact_ours = true;
   std::vector<std::string> inputs;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
@@ -95,6 +96,8 @@ int main(int argc, char** argv) {
       ipopt = false;
     } else if (arg == "--cbc-exact") {
       cbc_exact = true;
+    } else if (arg == "--skip-exact") {
+      exact_ours = false;
     } else {
       inputs.push_back(arg);
     }
@@ -102,7 +105,7 @@ int main(int argc, char** argv) {
   if (inputs.empty() || !(time_limit > 0.0)) {
     std::fprintf(stderr,
                  "usage: bench_postman [--time-limit S > 0] [--skip-ipopt] "
-                 "[--cbc-exact] graph.cwg|instance.txt ...\n");
+                 "[--cbc-exact] [--skip-exact] graph.cwg|instance.txt ...\n");
     return 2;
   }
   coverwalk::CbcReferenceOptions cbc_options;
@@ -132,6 +135,7 @@ int main(int argc, char** argv) {
         ours_clp_ip1 = approx.seconds;
         ours_clp_ip1_objective = approx.ip1_objective;
       }
+      if (!exact_ours) continue;
       const PostmanSolution exact =
           coverwalk::SolveExactPostman(graph, options, &approx);
       const coverwalk::BranchAndCutResult& e = exact.search;

@@ -654,6 +654,8 @@ void ExpectSameConfig(const ExperimentConfig& a, const ExperimentConfig& b) {
   EXPECT_EQ(s.connectivity.group_cutset_cuts, t.connectivity.group_cutset_cuts);
   EXPECT_EQ(s.parity_cuts, t.parity_cuts);
   EXPECT_EQ(s.cgl_cuts, t.cgl_cuts);
+  EXPECT_EQ(s.ip1_cuts, t.ip1_cuts);
+  EXPECT_EQ(s.ip1_stage_node_limit, t.ip1_stage_node_limit);
   EXPECT_EQ(s.ip1_stage_fraction, t.ip1_stage_fraction);
   EXPECT_EQ(s.search.verbosity, t.search.verbosity);
 }
@@ -738,7 +740,9 @@ TEST(ExperimentConfigYaml, EveryKeyAwayFromItsDefaultRoundTrips) {
       "  group_cutset_cuts: true\n"
       "  parity_cuts: false\n"
       "  cgl_cuts: false\n"
+      "  ip1_cuts: true\n"
       "  ip1_stage_fraction: 0.35\n"
+      "  ip1_stage_node_limit: 77\n"
       "  log: true\n");
   const ExperimentConfig config = LoadExperimentConfig(path);
   // Every value differs from the default, so a key the writer left out

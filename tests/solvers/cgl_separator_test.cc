@@ -103,6 +103,30 @@ TEST(CglSeparator, IpoptPointGetsOnlyValidRowBasedCuts) {
   }
 }
 
+TEST(CglSeparator, ThreadsGiveTheSameCutsInTheSameOrder) {
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    const CoverageGraph g = test::RandomPostmanInstance(seed, Bigger());
+    const auto lp = Solve(g, LpBackendKind::kClp);
+    std::vector<LpRow> cuts[2];
+    for (const int threads : {1, 3}) {
+      CglSeparatorOptions options;
+      options.threads = threads;
+      CglSeparator separator(options);
+      separator.Separate(lp->Context(), &cuts[threads == 1 ? 0 : 1]);
+    }
+    ASSERT_EQ(cuts[0].size(), cuts[1].size()) << seed;
+    for (size_t i = 0; i < cuts[0].size(); ++i) {
+      EXPECT_EQ(cuts[0][i].lo, cuts[1][i].lo);
+      EXPECT_EQ(cuts[0][i].hi, cuts[1][i].hi);
+      ASSERT_EQ(cuts[0][i].terms.size(), cuts[1][i].terms.size());
+      for (size_t k = 0; k < cuts[0][i].terms.size(); ++k) {
+        EXPECT_EQ(cuts[0][i].terms[k].index, cuts[1][i].terms[k].index);
+        EXPECT_EQ(cuts[0][i].terms[k].value, cuts[1][i].terms[k].value);
+      }
+    }
+  }
+}
+
 TEST(CglSeparator, RunsAtTheRootOnlyAndStopsAfterItsRounds) {
   const CoverageGraph g = test::RandomPostmanInstance(3, Bigger());
   const auto lp = Solve(g, LpBackendKind::kClp);
