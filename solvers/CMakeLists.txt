@@ -18,6 +18,7 @@ add_library(coverwalk_solvers
   shortest_paths.cc
   walk.cc
   branch_and_cut.cc
+  node_queue.cc
   connectivity_separator.cc
   cut_separator.cc
   cgl_separator.cc

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <queue>
 #include <sstream>
 #include <string>
 #include <unordered_map>
@@ -14,6 +13,7 @@
 
 #include "core/check.h"
 #include "core/errors.h"
+#include "solvers/node_queue.h"
 
 namespace coverwalk {
 
@@ -28,34 +28,6 @@ using Clock = std::chrono::steady_clock;
 double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
-
-// A column bound set by branching (applied on top of the root bounds).
-struct BoundChange {
-  int32_t col = -1;
-  double lo = -kInf;
-  double hi = kInf;
-};
-
-struct Node {
-  int64_t id = 0;
-  int32_t depth = 0;
-  double bound = -kInf;  // lower bound inherited from the parent
-  std::vector<BoundChange> changes;  // sorted by col, one entry per col
-  // Pseudocost bookkeeping: the branching that created the node.
-  int32_t branched_col = -1;
-  bool branched_up = false;
-  double branched_fraction = 0.0;  // distance moved (f or 1 - f)
-  // The parent's final LP basis (Clp), restored when the node is taken
-  // from the open list (a dive child starts from the parent's anyway).
-  std::shared_ptr<const LpWarmStart> warm;
-};
-
-struct NodeOrder {
-  bool operator()(const Node* a, const Node* b) const {
-    if (a->bound != b->bound) return a->bound > b->bound;  // min-heap
-    return a->id > b->id;
-  }
-};
 
 struct PoolCut {
   LpRow row;
@@ -327,8 +299,8 @@ class BranchAndCut::Impl {
   // One pseudocost observation: bound gain per unit of distance moved.
   void RecordPseudocost(int32_t col, bool up, double gain_per_unit);
   bool LimitReached();
-  void ApplyBounds(const Node& node, bool* feasible);
-  NodeOutcome ProcessNode(Node* node, std::vector<Node*>* children);
+  void ApplyBounds(const BranchAndBoundNode& node, bool* feasible);
+  NodeOutcome ProcessNode(BranchAndBoundNode* node, std::vector<BranchAndBoundNode*>* children);
   bool IsIntegral(std::span<const double> x) const;
   // Checks `solution` against the original LP and integrality; returns an
   // empty string when feasible, else what is violated.
@@ -352,7 +324,7 @@ class BranchAndCut::Impl {
   // infeasible, NaN if the LP failed); restores the bounds.
   // Each probe starts from `base` (the node's basis) when it is not empty.
   double ProbeBound(int32_t col, double lo, double hi, const LpWarmStart& base);
-  void UpdatePseudocost(const Node& node, double bound);
+  void UpdatePseudocost(const BranchAndBoundNode& node, double bound);
   double GlobalBound() const;
   void Log(bool force, const char* event);
   // True (and the bound remembered) when a node of this bound is pruned.
@@ -391,10 +363,8 @@ class BranchAndCut::Impl {
   double root_bound_ = -kInf;
   std::vector<double> root_x_, root_d_;
 
-  std::priority_queue<Node*, std::vector<Node*>, NodeOrder> open_;
-  std::vector<std::unique_ptr<Node>> node_store_;
+  NodeQueue queue_;
   double current_bound_ = kInf;  // bound of the node in process
-  int64_t next_node_id_ = 0;
 
   BranchAndCutResult result_;
   bool incomplete_ = false;  // nodes dropped without a bound
@@ -651,7 +621,7 @@ void BranchAndCut::Impl::ReducedCostFixing() {
   if (!cols.empty()) backend_->SetColumnBounds(cols, lo, hi);
 }
 
-void BranchAndCut::Impl::ApplyBounds(const Node& node, bool* feasible) {
+void BranchAndCut::Impl::ApplyBounds(const BranchAndBoundNode& node, bool* feasible) {
   *feasible = true;
   std::vector<int32_t> cols;
   std::vector<double> lo, hi;
@@ -750,15 +720,7 @@ int32_t BranchAndCut::Impl::SeparateFractional(const LpResult& lp,
 }
 
 int64_t BranchAndCut::Impl::UnprunedOpenNodes() const {
-  const double cutoff = Cutoff();
-  int64_t count = 0;
-  // The open list is a heap; count on a copy.
-  auto heap = open_;
-  while (!heap.empty()) {
-    if (heap.top()->bound < cutoff) ++count;
-    heap.pop();
-  }
-  return count;
+  return queue_.CountBelow(Cutoff());
 }
 
 int32_t BranchAndCut::Impl::ReaddPoolCuts(std::span<const double> x) {
@@ -910,7 +872,7 @@ int32_t BranchAndCut::Impl::SelectBranchColumn(std::span<const double> x,
   return best;
 }
 
-void BranchAndCut::Impl::UpdatePseudocost(const Node& node, double bound) {
+void BranchAndCut::Impl::UpdatePseudocost(const BranchAndBoundNode& node, double bound) {
   if (node.branched_col < 0 || !std::isfinite(bound) ||
       !std::isfinite(node.bound) || node.branched_fraction <= 0.0) {
     return;
@@ -921,7 +883,7 @@ void BranchAndCut::Impl::UpdatePseudocost(const Node& node, double bound) {
 
 double BranchAndCut::Impl::GlobalBound() const {
   double bound = std::min({current_bound_, dropped_min_, cutoff_pruned_min_});
-  if (!open_.empty()) bound = std::min(bound, open_.top()->bound);
+  bound = std::min(bound, queue_.BestBound());
   bound = std::max(bound, options_.known_lower_bound);
   // A known lower bound above a solution would be a caller's error; never
   // report a bound above the incumbent.
@@ -978,7 +940,7 @@ bool BranchAndCut::Impl::LimitReached() {
 }
 
 BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
-    Node* node, std::vector<Node*>* children) {
+    BranchAndBoundNode* node, std::vector<BranchAndBoundNode*>* children) {
   children->clear();
   ++result_.nodes;
   result_.max_depth = std::max<int64_t>(result_.max_depth, node->depth);
@@ -1117,8 +1079,7 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
   const double v = lp.x[col];
   const double f = v - std::floor(v);
   auto make_child = [&](bool up) {
-    auto child = std::make_unique<Node>();
-    child->id = next_node_id_++;
+    BranchAndBoundNode* child = queue_.NewNode();
     child->depth = node->depth + 1;
     child->bound = bound;
     child->branched_col = col;
@@ -1139,24 +1100,12 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
       }
     }
     child->changes = node->changes;
-    for (const BoundChange& e : extra) {
-      auto it = std::lower_bound(
-          child->changes.begin(), child->changes.end(), e.col,
-          [](const BoundChange& c, int32_t j) { return c.col < j; });
-      if (it != child->changes.end() && it->col == e.col) {
-        it->lo = std::max(it->lo, e.lo);
-        it->hi = std::min(it->hi, e.hi);
-      } else {
-        child->changes.insert(it, e);
-      }
-    }
-    Node* raw = child.get();
-    node_store_.push_back(std::move(child));
-    return raw;
+    for (const BoundChange& e : extra) AddBoundChange(e, &child->changes);
+    return child;
   };
   const bool prefer_up = f >= 0.5 || !implied_by_up_[col].empty();
-  Node* preferred = make_child(prefer_up);
-  Node* other = make_child(!prefer_up);
+  BranchAndBoundNode* preferred = make_child(prefer_up);
+  BranchAndBoundNode* other = make_child(!prefer_up);
   if (!warm->empty()) other->warm = warm;
   children->push_back(preferred);
   children->push_back(other);
@@ -1176,28 +1125,24 @@ BranchAndCutResult BranchAndCut::Impl::Solve() {
   cur_lo_ = root_lo_;
   cur_hi_ = root_hi_;
 
-  auto root = std::make_unique<Node>();
-  root->id = next_node_id_++;
-  open_.push(root.get());
-  node_store_.push_back(std::move(root));
+  queue_.Push(queue_.NewNode());
   // The root's bound is -inf until its LP is solved: the start line shows
   // no bound (or the known one), never the incumbent's.
   if (result_.has_solution) Log(true, "start");
   result_.status = BranchAndCutStatus::kOptimal;
   bool stopped = false;
-  Node* next = nullptr;
-  std::vector<Node*> children;
-  while (next != nullptr || !open_.empty()) {
+  BranchAndBoundNode* next = nullptr;
+  std::vector<BranchAndBoundNode*> children;
+  while (next != nullptr || !queue_.empty()) {
     if (LimitReached()) {
       stopped = true;
-      if (next != nullptr) open_.push(next);
+      if (next != nullptr) queue_.Push(next);
       break;
     }
-    Node* node = next;
+    BranchAndBoundNode* node = next;
     next = nullptr;
     if (node == nullptr) {
-      node = open_.top();
-      open_.pop();
+      node = queue_.PopBest();
       // A jump in the tree: start from the parent's basis when the LP still
       // has the rows it had then (cuts may have come and gone).
       if (node->warm != nullptr) {
@@ -1221,13 +1166,13 @@ BranchAndCutResult BranchAndCut::Impl::Solve() {
     }
     if (outcome == NodeOutcome::kFailed) {
       // Time ran out inside the node: keep it open for the final bound.
-      open_.push(node);
+      queue_.Push(node);
       current_bound_ = kInf;
       continue;
     }
     if (outcome == NodeOutcome::kBranched) {
       next = children[0];
-      open_.push(children[1]);
+      queue_.Push(children[1]);
       current_bound_ = next->bound;
     } else {
       current_bound_ = kInf;
