@@ -19,6 +19,7 @@ add_library(coverwalk_solvers
   walk.cc
   branch_and_cut.cc
   node_queue.cc
+  cut_pool.cc
   connectivity_separator.cc
   cut_separator.cc
   cgl_separator.cc

@@ -4,15 +4,15 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
+#include <optional>
 #include <sstream>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "core/check.h"
 #include "core/errors.h"
+#include "solvers/cut_pool.h"
 #include "solvers/node_queue.h"
 
 namespace coverwalk {
@@ -27,56 +27,6 @@ using Clock = std::chrono::steady_clock;
 
 double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-struct PoolCut {
-  LpRow row;
-  bool in_lp = false;
-};
-
-uint64_t HashRow(const LpRow& row) {
-  uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](uint64_t v) {
-    h ^= v;
-    h *= 1099511628211ull;
-  };
-  auto bits = [](double d) {
-    uint64_t u;
-    std::memcpy(&u, &d, sizeof u);
-    return u;
-  };
-  mix(bits(row.lo));
-  mix(bits(row.hi));
-  for (const LpTerm& t : row.terms) {
-    mix(static_cast<uint64_t>(t.index));
-    mix(bits(t.value));
-  }
-  return h;
-}
-
-bool SameRow(const LpRow& a, const LpRow& b) {
-  if (a.lo != b.lo || a.hi != b.hi || a.terms.size() != b.terms.size()) {
-    return false;
-  }
-  for (size_t k = 0; k < a.terms.size(); ++k) {
-    if (a.terms[k].index != b.terms[k].index ||
-        a.terms[k].value != b.terms[k].value) {
-      return false;
-    }
-  }
-  return true;
-}
-
-double RowActivity(const LpRow& row, std::span<const double> x) {
-  double sum = 0.0;
-  for (const LpTerm& t : row.terms) sum += t.value * x[t.index];
-  return sum;
-}
-
-// How far x is outside [lo, hi] of the row (0 when inside).
-double RowViolation(const LpRow& row, std::span<const double> x) {
-  const double a = RowActivity(row, x);
-  return std::max({0.0, row.lo - a, a - row.hi});
 }
 
 std::string FormatValue(double v) {
@@ -307,14 +257,11 @@ class BranchAndCut::Impl {
   std::string Infeasibility(std::span<const double> solution) const;
   void OfferSolution(std::span<const double> solution, bool from_heuristic);
   void RunHeuristic(std::span<const double> x);
-  int32_t AddCuts(std::vector<LpRow>* cuts, std::span<const double> x);
   // callbacks->SeparateFractional and the separators on the LP point of a
   // node at `depth`; returns the number of rows added to the LP.
   int32_t SeparateFractional(const LpResult& lp, int32_t depth, int32_t round);
   // Open nodes that the incumbent does not prune.
   int64_t UnprunedOpenNodes() const;
-  int32_t ReaddPoolCuts(std::span<const double> x);
-  void AgeCuts(const LpResult& lp);
   void ReducedCostFixing();
   // Branching column at an LP point of bound `bound` (reliability
   // branching: strong branching on unreliable candidates).
@@ -347,11 +294,8 @@ class BranchAndCut::Impl {
   std::vector<std::vector<int32_t>> implied_by_down_;  // c -> b (c=0 => b=0)
   bool integral_objective_ = false;
 
-  int32_t base_rows_ = 0;
-  std::vector<PoolCut> pool_;
-  std::unordered_multimap<uint64_t, int32_t> pool_index_;
-  std::vector<int32_t> lp_row_cut_;  // LP row - base_rows_ -> pool id
-  std::vector<int32_t> lp_row_age_;
+  // Built once the options are validated.
+  std::optional<CutPool> cut_pool_;
 
   std::vector<double> pc_sum_[2];
   std::vector<int32_t> pc_count_[2];
@@ -437,7 +381,9 @@ BranchAndCut::Impl::Impl(MixedIntegerProblem problem, LpBackend* backend,
     pc_count_[d].assign(cols, 0);
   }
   is_dirty_.assign(cols, 0);
-  base_rows_ = problem_.lp.num_rows();
+  cut_pool_.emplace(problem_.lp.num_cols(), problem_.lp.num_rows(),
+                    CutPoolOptions{options_.cut_violation_tolerance,
+                                   options_.cut_age_limit});
 }
 
 double BranchAndCut::Impl::Cutoff() const {
@@ -659,45 +605,11 @@ void BranchAndCut::Impl::ApplyBounds(const BranchAndBoundNode& node, bool* feasi
   if (!cols.empty()) backend_->SetColumnBounds(cols, lo, hi);
 }
 
-int32_t BranchAndCut::Impl::AddCuts(std::vector<LpRow>* cuts,
-                                    std::span<const double> x) {
-  std::vector<LpRow> rows;
-  for (LpRow& cut : *cuts) {
-    LpRow row = internal::ValidatedLpRow("BranchAndCut: cut", 0, cut, n());
-    if (RowViolation(row, x) <= options_.cut_violation_tolerance) continue;
-    const uint64_t h = HashRow(row);
-    int32_t id = -1;
-    auto [begin, end] = pool_index_.equal_range(h);
-    for (auto it = begin; it != end; ++it) {
-      if (SameRow(pool_[static_cast<size_t>(it->second)].row, row)) {
-        id = it->second;
-        break;
-      }
-    }
-    if (id >= 0 && pool_[static_cast<size_t>(id)].in_lp) continue;
-    if (id < 0) {
-      id = static_cast<int32_t>(pool_.size());
-      pool_.push_back({row, false});
-      pool_index_.emplace(h, id);
-      ++result_.cuts_added;
-    } else {
-      ++result_.cuts_from_pool;
-    }
-    pool_[static_cast<size_t>(id)].in_lp = true;
-    lp_row_cut_.push_back(id);
-    lp_row_age_.push_back(0);
-    rows.push_back(std::move(row));
-  }
-  cuts->clear();
-  if (!rows.empty()) backend_->AddRows(rows);
-  return static_cast<int32_t>(rows.size());
-}
-
 int32_t BranchAndCut::Impl::SeparateFractional(const LpResult& lp,
                                                int32_t depth, int32_t round) {
   std::vector<LpRow> cuts;
   callbacks_->SeparateFractional(lp.x, &cuts);
-  int32_t added = AddCuts(&cuts, lp.x);
+  int32_t added = cut_pool_->AddCuts(&cuts, lp.x, backend_);
   SeparationContext context;
   context.x = lp.x;
   context.lp_result = &lp;
@@ -712,65 +624,15 @@ int32_t BranchAndCut::Impl::SeparateFractional(const LpResult& lp,
     context.lp = &backend_->model();
     cuts.clear();
     separator->Separate(context, &cuts);
-    const int64_t before = result_.cuts_added;
-    added += AddCuts(&cuts, lp.x);
-    separator_added_[k] += result_.cuts_added - before;
+    const int64_t before = cut_pool_->stats().added;
+    added += cut_pool_->AddCuts(&cuts, lp.x, backend_);
+    separator_added_[k] += cut_pool_->stats().added - before;
   }
   return added;
 }
 
 int64_t BranchAndCut::Impl::UnprunedOpenNodes() const {
   return queue_.CountBelow(Cutoff());
-}
-
-int32_t BranchAndCut::Impl::ReaddPoolCuts(std::span<const double> x) {
-  std::vector<LpRow> rows;
-  for (size_t id = 0; id < pool_.size(); ++id) {
-    PoolCut& cut = pool_[id];
-    if (cut.in_lp) continue;
-    if (RowViolation(cut.row, x) <= options_.cut_violation_tolerance) {
-      continue;
-    }
-    cut.in_lp = true;
-    lp_row_cut_.push_back(static_cast<int32_t>(id));
-    lp_row_age_.push_back(0);
-    rows.push_back(cut.row);
-    ++result_.cuts_from_pool;
-  }
-  if (!rows.empty()) backend_->AddRows(rows);
-  return static_cast<int32_t>(rows.size());
-}
-
-void BranchAndCut::Impl::AgeCuts(const LpResult& lp) {
-  std::vector<int32_t> remove;
-  const LpModel& model = backend_->model();
-  for (size_t k = 0; k < lp_row_cut_.size(); ++k) {
-    const int32_t row = base_rows_ + static_cast<int32_t>(k);
-    const double a = lp.row_activity[static_cast<size_t>(row)];
-    const double tol = 1e-6 * std::max(1.0, std::abs(a));
-    const bool tight = std::abs(a - model.row_lo(row)) <= tol ||
-                       std::abs(a - model.row_hi(row)) <= tol ||
-                       std::abs(lp.row_duals[static_cast<size_t>(row)]) > 1e-9;
-    lp_row_age_[k] = tight ? 0 : lp_row_age_[k] + 1;
-    if (lp_row_age_[k] >= options_.cut_age_limit) remove.push_back(row);
-  }
-  if (remove.empty()) return;
-  std::vector<int32_t> keep_cut, keep_age;
-  size_t r = 0;
-  for (size_t k = 0; k < lp_row_cut_.size(); ++k) {
-    const int32_t row = base_rows_ + static_cast<int32_t>(k);
-    if (r < remove.size() && remove[r] == row) {
-      pool_[static_cast<size_t>(lp_row_cut_[k])].in_lp = false;
-      ++r;
-      continue;
-    }
-    keep_cut.push_back(lp_row_cut_[k]);
-    keep_age.push_back(lp_row_age_[k]);
-  }
-  lp_row_cut_ = std::move(keep_cut);
-  lp_row_age_ = std::move(keep_age);
-  backend_->RemoveRows(remove);
-  result_.cuts_removed += static_cast<int64_t>(remove.size());
 }
 
 double BranchAndCut::Impl::ProbeBound(int32_t col, double lo, double hi,
@@ -912,7 +774,7 @@ void BranchAndCut::Impl::Log(bool force, const char* event) {
                      .c_str());
   }
   std::fprintf(stderr, " cuts %lld lps %lld time %.2f s\n",
-               static_cast<long long>(result_.cuts_added),
+               static_cast<long long>(cut_pool_->stats().added),
                static_cast<long long>(result_.lp_solves), t);
 }
 
@@ -988,7 +850,7 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
       }
       return NodeOutcome::kPruned;
     }
-    AgeCuts(lp);
+    cut_pool_->AgeLpRows(lp, backend_);
     const double lp_bound = LpBound(lp);
     bound = std::max(node->bound, lp_bound);
     if (first_solve) {
@@ -1019,8 +881,9 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
       ++result_.lazy_rejections;
       ++result_.cut_rounds;
       // Cuts must cut off the LP point (the integral x is within tolerance
-      // of it).
-      const int32_t added = AddCuts(&cuts, lp.x) + ReaddPoolCuts(lp.x);
+      // of it). The new cuts first, then the pool's.
+      int32_t added = cut_pool_->AddCuts(&cuts, lp.x, backend_);
+      added += cut_pool_->AddViolatedPoolCuts(lp.x, backend_);
       CW_CHECK(added > 0,
                "BranchAndCut: CheckIntegral rejected an integral point "
                "without a violated cut");
@@ -1049,7 +912,7 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
                 std::max(1.0, std::abs(bound));
     if (rounds >= max_rounds || tailing) break;
     const auto sep_start = Clock::now();
-    int32_t added = ReaddPoolCuts(lp.x);
+    int32_t added = cut_pool_->AddViolatedPoolCuts(lp.x, backend_);
     if (added == 0) added = SeparateFractional(lp, node->depth, rounds);
     result_.separation_seconds += SecondsSince(sep_start);
     if (added == 0) break;
@@ -1181,6 +1044,9 @@ BranchAndCutResult BranchAndCut::Impl::Solve() {
   }
   current_bound_ = kInf;
   result_.open_nodes = UnprunedOpenNodes();
+  result_.cuts_added = cut_pool_->stats().added;
+  result_.cuts_from_pool = cut_pool_->stats().from_pool;
+  result_.cuts_removed = cut_pool_->stats().removed;
   for (size_t k = 0; k < separators_.size(); ++k) {
     const CutSeparatorStats& st = separators_[k]->stats();
     result_.separators.push_back({separators_[k]->name(), st.calls, st.cuts,
