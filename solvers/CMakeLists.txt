@@ -20,6 +20,7 @@ add_library(coverwalk_solvers
   branch_and_cut.cc
   node_queue.cc
   cut_pool.cc
+  branching.cc
   connectivity_separator.cc
   cut_separator.cc
   cgl_separator.cc

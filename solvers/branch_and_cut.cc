@@ -12,6 +12,7 @@
 
 #include "core/check.h"
 #include "core/errors.h"
+#include "solvers/branching.h"
 #include "solvers/cut_pool.h"
 #include "solvers/node_queue.h"
 
@@ -246,11 +247,11 @@ class BranchAndCut::Impl {
   double LpBound(const LpResult& lp) const;
   // `x` with its integer columns rounded to integers.
   std::vector<double> RoundedOnIntegers(std::span<const double> x) const;
-  // One pseudocost observation: bound gain per unit of distance moved.
-  void RecordPseudocost(int32_t col, bool up, double gain_per_unit);
+  // The search's time limit has passed.
+  bool OutOfTime() const;
   bool LimitReached();
   void ApplyBounds(const BranchAndBoundNode& node, bool* feasible);
-  NodeOutcome ProcessNode(BranchAndBoundNode* node, std::vector<BranchAndBoundNode*>* children);
+  NodeOutcome ProcessNode(BranchAndBoundNode* node, NodeChildren* children);
   bool IsIntegral(std::span<const double> x) const;
   // Checks `solution` against the original LP and integrality; returns an
   // empty string when feasible, else what is violated.
@@ -263,15 +264,10 @@ class BranchAndCut::Impl {
   // Open nodes that the incumbent does not prune.
   int64_t UnprunedOpenNodes() const;
   void ReducedCostFixing();
-  // Branching column at an LP point of bound `bound` (reliability
-  // branching: strong branching on unreliable candidates).
+  // Branching column at an LP point of bound `bound` whose basis is
+  // `base` (branching.h); strong-branching LPs are counted in result_.
   int32_t SelectBranchColumn(std::span<const double> x, double bound,
                              const LpWarmStart& base);
-  // The bound of the LP with column `col` restricted to [lo, hi] (+inf if
-  // infeasible, NaN if the LP failed); restores the bounds.
-  // Each probe starts from `base` (the node's basis) when it is not empty.
-  double ProbeBound(int32_t col, double lo, double hi, const LpWarmStart& base);
-  void UpdatePseudocost(const BranchAndBoundNode& node, double bound);
   double GlobalBound() const;
   void Log(bool force, const char* event);
   // True (and the bound remembered) when a node of this bound is pruned.
@@ -290,17 +286,12 @@ class BranchAndCut::Impl {
   std::vector<double> cur_lo_, cur_hi_;    // as loaded in the backend
   std::vector<int32_t> dirty_;  // columns whose current bounds != root
   std::vector<uint8_t> is_dirty_;
-  std::vector<std::vector<int32_t>> implied_by_up_;   // b -> c (b=1 => c>=1)
-  std::vector<std::vector<int32_t>> implied_by_down_;  // c -> b (c=0 => b=0)
   bool integral_objective_ = false;
 
-  // Built once the options are validated.
+  // Built once the problem and the options are validated.
   std::optional<CutPool> cut_pool_;
-
-  std::vector<double> pc_sum_[2];
-  std::vector<int32_t> pc_count_[2];
-  double pc_total_sum_ = 0.0;
-  int64_t pc_total_count_ = 0;
+  std::optional<ReliabilityBranching> branching_;
+  std::optional<BranchImplications> implications_;
 
   // Root LP data for reduced-cost fixing.
   bool have_root_ = false;
@@ -346,8 +337,6 @@ BranchAndCut::Impl::Impl(MixedIntegerProblem problem, LpBackend* backend,
                      std::to_string(problem_.branch_priority.size()) +
                      " entries for " + std::to_string(cols) + " columns");
   }
-  implied_by_up_.resize(cols);
-  implied_by_down_.resize(cols);
   for (const auto& [b, c] : problem_.implications) {
     if (b < 0 || c < 0 || static_cast<size_t>(b) >= cols ||
         static_cast<size_t>(c) >= cols || b == c) {
@@ -362,8 +351,6 @@ BranchAndCut::Impl::Impl(MixedIntegerProblem problem, LpBackend* backend,
                        ") needs a binary first and an integer >= 0 second "
                        "column");
     }
-    implied_by_up_[b].push_back(c);
-    implied_by_down_[c].push_back(b);
   }
   integral_objective_ = true;
   for (int32_t j = 0; j < problem_.lp.num_cols(); ++j) {
@@ -376,14 +363,16 @@ BranchAndCut::Impl::Impl(MixedIntegerProblem problem, LpBackend* backend,
   }
   root_lo_ = problem_.lp.col_lo();
   root_hi_ = problem_.lp.col_hi();
-  for (int d = 0; d < 2; ++d) {
-    pc_sum_[d].assign(cols, 0.0);
-    pc_count_[d].assign(cols, 0);
-  }
   is_dirty_.assign(cols, 0);
   cut_pool_.emplace(problem_.lp.num_cols(), problem_.lp.num_rows(),
                     CutPoolOptions{options_.cut_violation_tolerance,
                                    options_.cut_age_limit});
+  branching_.emplace(problem_.integer, problem_.branch_priority,
+                     ReliabilityBranchingOptions{
+                         options_.integrality_tolerance,
+                         options_.strong_branching_candidates,
+                         options_.strong_branching_reliability});
+  implications_.emplace(problem_.lp.num_cols(), problem_.implications);
 }
 
 double BranchAndCut::Impl::Cutoff() const {
@@ -417,15 +406,6 @@ std::vector<double> BranchAndCut::Impl::RoundedOnIntegers(
     if (problem_.integer[j]) rounded[j] = std::round(rounded[j]);
   }
   return rounded;
-}
-
-void BranchAndCut::Impl::RecordPseudocost(int32_t col, bool up,
-                                          double gain_per_unit) {
-  const int d = up ? 1 : 0;
-  pc_sum_[d][col] += gain_per_unit;
-  ++pc_count_[d][col];
-  pc_total_sum_ += gain_per_unit;
-  ++pc_total_count_;
 }
 
 double BranchAndCut::Impl::RoundBound(double bound) const {
@@ -620,7 +600,7 @@ int32_t BranchAndCut::Impl::SeparateFractional(const LpResult& lp,
   for (size_t k = 0; k < separators_.size(); ++k) {
     CutSeparator* separator = separators_[k];
     if (separator->scope() == CutScope::kRootOnly && depth > 0) continue;
-    if (SecondsSince(start_) >= options_.time_limit_seconds) break;
+    if (OutOfTime()) break;
     context.lp = &backend_->model();
     cuts.clear();
     separator->Separate(context, &cuts);
@@ -635,112 +615,19 @@ int64_t BranchAndCut::Impl::UnprunedOpenNodes() const {
   return queue_.CountBelow(Cutoff());
 }
 
-double BranchAndCut::Impl::ProbeBound(int32_t col, double lo, double hi,
-                                      const LpWarmStart& base) {
-  const double old_lo = cur_lo_[col], old_hi = cur_hi_[col];
-  const double new_lo = std::max(lo, old_lo), new_hi = std::min(hi, old_hi);
-  if (new_lo > new_hi) return kInf;  // the child's bounds are empty
-  if (!base.empty()) backend_->RestoreWarmStart(base);
-  backend_->SetColumnBounds(col, new_lo, new_hi);
-  const LpResult lp = backend_->Solve();
-  backend_->SetColumnBounds(col, old_lo, old_hi);
-  ++result_.lp_solves;
-  ++result_.strong_branching_lps;
-  result_.lp_iterations += lp.iterations;
-  result_.lp_seconds += lp.seconds;
-  if (lp.status == LpStatus::kInfeasible) return kInf;
-  if (!lp.optimal()) return std::numeric_limits<double>::quiet_NaN();
-  return LpBound(lp);
-}
-
 int32_t BranchAndCut::Impl::SelectBranchColumn(std::span<const double> x,
                                                double bound,
                                                const LpWarmStart& base) {
-  struct Candidate {
-    int32_t col;
-    double f;
-    double score;
-    bool reliable;
-  };
-  std::vector<Candidate> candidates;
-  int32_t best_class = std::numeric_limits<int32_t>::min();
-  const double avg =
-      pc_total_count_ > 0 ? pc_total_sum_ / pc_total_count_ : 1.0;
-  for (int32_t j = 0; j < n(); ++j) {
-    if (!problem_.integer[j]) continue;
-    const double f = x[j] - std::floor(x[j]);
-    if (f <= options_.integrality_tolerance ||
-        f >= 1.0 - options_.integrality_tolerance) {
-      continue;
-    }
-    const int32_t cls = problem_.branch_priority[j];
-    if (cls < best_class) continue;
-    if (cls > best_class) {
-      candidates.clear();
-      best_class = cls;
-    }
-    const double down_pc =
-        pc_count_[0][j] > 0 ? pc_sum_[0][j] / pc_count_[0][j] : avg;
-    const double up_pc =
-        pc_count_[1][j] > 0 ? pc_sum_[1][j] / pc_count_[1][j] : avg;
-    const double score =
-        std::max(down_pc * f, 1e-6) * std::max(up_pc * (1.0 - f), 1e-6);
-    const bool reliable =
-        std::min(pc_count_[0][j], pc_count_[1][j]) >=
-        options_.strong_branching_reliability;
-    candidates.push_back({j, f, score, reliable});
-  }
-  if (candidates.empty()) return -1;
-  // Strong branching on the unreliable candidates with the best scores
-  // (ties: most fractional, then lowest column).
-  std::vector<size_t> unreliable;
-  for (size_t k = 0; k < candidates.size(); ++k) {
-    if (!candidates[k].reliable) unreliable.push_back(k);
-  }
-  std::sort(unreliable.begin(), unreliable.end(), [&](size_t p, size_t q) {
-    const Candidate& a = candidates[p];
-    const Candidate& b = candidates[q];
-    if (a.score != b.score) return a.score > b.score;
-    const double fa = std::min(a.f, 1.0 - a.f), fb = std::min(b.f, 1.0 - b.f);
-    if (fa != fb) return fa > fb;
-    return a.col < b.col;
-  });
-  const size_t probes = std::min(
-      unreliable.size(),
-      static_cast<size_t>(options_.strong_branching_candidates));
-  const double big = 1e6 * std::max(1.0, std::abs(bound));
-  for (size_t p = 0; p < probes; ++p) {
-    if (SecondsSince(start_) >= options_.time_limit_seconds) break;
-    Candidate& c = candidates[unreliable[p]];
-    const double v = x[c.col];
-    const double down = ProbeBound(c.col, -kInf, std::floor(v), base);
-    const double up = ProbeBound(c.col, std::ceil(v), kInf, base);
-    if (std::isnan(down) || std::isnan(up)) continue;
-    const double gain_down = std::isfinite(down) ? std::max(0.0, down - bound)
-                                                 : big;
-    const double gain_up = std::isfinite(up) ? std::max(0.0, up - bound) : big;
-    if (std::isfinite(down)) RecordPseudocost(c.col, false, gain_down / c.f);
-    if (std::isfinite(up)) RecordPseudocost(c.col, true, gain_up / (1.0 - c.f));
-    c.score = std::max(gain_down, 1e-6) * std::max(gain_up, 1e-6);
-  }
-  int32_t best = -1;
-  double best_score = -1.0;
-  for (const Candidate& c : candidates) {
-    if (c.score > best_score) {
-      best = c.col;
-      best_score = c.score;
-    }
-  }
-  return best;
-}
-
-void BranchAndCut::Impl::UpdatePseudocost(const BranchAndBoundNode& node, double bound) {
-  if (node.branched_col < 0 || !std::isfinite(bound) ||
-      !std::isfinite(node.bound) || node.branched_fraction <= 0.0) {
-    return;
-  }
-  RecordPseudocost(node.branched_col, node.branched_up,
-                   std::max(0.0, bound - node.bound) / node.branched_fraction);
+  const ProbeLp probe_lp{backend_,
+                         [this](const LpResult& lp) { return LpBound(lp); }};
+  StrongBranchingStats stats;
+  const int32_t col = branching_->SelectColumn(
+      x, bound, base, probe_lp, [this] { return OutOfTime(); }, &stats);
+  result_.lp_solves += stats.lps;
+  result_.strong_branching_lps += stats.lps;
+  result_.lp_iterations += stats.iterations;
+  result_.lp_seconds += stats.seconds;
+  return col;
 }
 
 double BranchAndCut::Impl::GlobalBound() const {
@@ -778,8 +665,12 @@ void BranchAndCut::Impl::Log(bool force, const char* event) {
                static_cast<long long>(result_.lp_solves), t);
 }
 
+bool BranchAndCut::Impl::OutOfTime() const {
+  return SecondsSince(start_) >= options_.time_limit_seconds;
+}
+
 bool BranchAndCut::Impl::LimitReached() {
-  if (time_up_ || SecondsSince(start_) >= options_.time_limit_seconds) {
+  if (time_up_ || OutOfTime()) {
     result_.status = BranchAndCutStatus::kTimeLimit;
     return true;
   }
@@ -802,8 +693,8 @@ bool BranchAndCut::Impl::LimitReached() {
 }
 
 BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
-    BranchAndBoundNode* node, std::vector<BranchAndBoundNode*>* children) {
-  children->clear();
+    BranchAndBoundNode* node, NodeChildren* children) {
+  *children = {};
   ++result_.nodes;
   result_.max_depth = std::max<int64_t>(result_.max_depth, node->depth);
   const bool root = node->depth == 0 && result_.nodes == 1;
@@ -821,7 +712,7 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
   double bound = node->bound;
   bool first_solve = true;
   while (true) {
-    if (SecondsSince(start_) >= options_.time_limit_seconds) {
+    if (OutOfTime()) {
       // Leave the node open with what is known.
       node->bound = std::max(node->bound, bound);
       return NodeOutcome::kFailed;
@@ -854,7 +745,7 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
     const double lp_bound = LpBound(lp);
     bound = std::max(node->bound, lp_bound);
     if (first_solve) {
-      UpdatePseudocost(*node, lp_bound);
+      RecordNodeGain(*node, lp_bound, &branching_->pseudocosts());
       if (root) result_.root_lp_bound = lp_bound;
       first_solve = false;
     }
@@ -939,39 +830,8 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
   const int32_t col = SelectBranchColumn(lp.x, bound, *warm);
   if (!warm->empty()) backend_->RestoreWarmStart(*warm);
   CW_CHECK(col >= 0, "BranchAndCut: fractional point without a branch column");
-  const double v = lp.x[col];
-  const double f = v - std::floor(v);
-  auto make_child = [&](bool up) {
-    BranchAndBoundNode* child = queue_.NewNode();
-    child->depth = node->depth + 1;
-    child->bound = bound;
-    child->branched_col = col;
-    child->branched_up = up;
-    child->branched_fraction = up ? 1.0 - f : f;
-    std::vector<BoundChange> extra;
-    if (up) {
-      extra.push_back({col, std::ceil(v), kInf});
-      if (std::ceil(v) >= 1.0) {
-        for (const int32_t c : implied_by_up_[col]) extra.push_back({c, 1.0, kInf});
-      }
-    } else {
-      extra.push_back({col, -kInf, std::floor(v)});
-      if (std::floor(v) <= 0.0) {
-        for (const int32_t b : implied_by_down_[col]) {
-          extra.push_back({b, -kInf, 0.0});
-        }
-      }
-    }
-    child->changes = node->changes;
-    for (const BoundChange& e : extra) AddBoundChange(e, &child->changes);
-    return child;
-  };
-  const bool prefer_up = f >= 0.5 || !implied_by_up_[col].empty();
-  BranchAndBoundNode* preferred = make_child(prefer_up);
-  BranchAndBoundNode* other = make_child(!prefer_up);
-  if (!warm->empty()) other->warm = warm;
-  children->push_back(preferred);
-  children->push_back(other);
+  *children = CreateChildren(*node, col, lp.x[col], *implications_, &queue_);
+  if (!warm->empty()) children->other->warm = warm;
   return NodeOutcome::kBranched;
 }
 
@@ -995,7 +855,7 @@ BranchAndCutResult BranchAndCut::Impl::Solve() {
   result_.status = BranchAndCutStatus::kOptimal;
   bool stopped = false;
   BranchAndBoundNode* next = nullptr;
-  std::vector<BranchAndBoundNode*> children;
+  NodeChildren children;
   while (next != nullptr || !queue_.empty()) {
     if (LimitReached()) {
       stopped = true;
@@ -1034,8 +894,8 @@ BranchAndCutResult BranchAndCut::Impl::Solve() {
       continue;
     }
     if (outcome == NodeOutcome::kBranched) {
-      next = children[0];
-      queue_.Push(children[1]);
+      next = children.preferred;
+      queue_.Push(children.other);
       current_bound_ = next->bound;
     } else {
       current_bound_ = kInf;
