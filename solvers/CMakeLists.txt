@@ -21,6 +21,7 @@ add_library(coverwalk_solvers
   node_queue.cc
   cut_pool.cc
   branching.cc
+  reduced_cost_fixing.cc
   connectivity_separator.cc
   cut_separator.cc
   cgl_separator.cc

@@ -15,6 +15,7 @@
 #include "solvers/branching.h"
 #include "solvers/cut_pool.h"
 #include "solvers/node_queue.h"
+#include "solvers/reduced_cost_fixing.h"
 
 namespace coverwalk {
 
@@ -293,10 +294,9 @@ class BranchAndCut::Impl {
   std::optional<ReliabilityBranching> branching_;
   std::optional<BranchImplications> implications_;
 
-  // Root LP data for reduced-cost fixing.
-  bool have_root_ = false;
-  double root_bound_ = -kInf;
-  std::vector<double> root_x_, root_d_;
+  // The root LP after its cuts, for reduced-cost fixing; set when the
+  // root is branched.
+  std::optional<RootLpSolution> root_lp_;
 
   NodeQueue queue_;
   double current_bound_ = kInf;  // bound of the node in process
@@ -510,38 +510,26 @@ void BranchAndCut::Impl::RunHeuristic(std::span<const double> x) {
 }
 
 void BranchAndCut::Impl::ReducedCostFixing() {
-  if (!options_.reduced_cost_fixing || !have_root_ || !result_.has_solution) {
+  if (!options_.reduced_cost_fixing || !root_lp_ || !result_.has_solution) {
     return;
   }
-  const double slack = result_.objective - root_bound_;
-  if (!(slack >= 0.0) || !std::isfinite(slack)) return;
   std::vector<int32_t> cols;
   std::vector<double> lo, hi;
-  for (int32_t j = 0; j < n(); ++j) {
-    if (!problem_.integer[j]) continue;
-    const double d = root_d_[static_cast<size_t>(j)];
-    if (std::abs(d) <= 1e-7) continue;
-    const double reach = std::floor(slack / std::abs(d) + 1e-6);
-    double new_lo = root_lo_[j], new_hi = root_hi_[j];
-    if (d > 0 && std::isfinite(root_lo_[j]) &&
-        std::abs(root_x_[j] - root_lo_[j]) <= 1e-6) {
-      new_hi = std::min(new_hi, root_lo_[j] + reach);
-    } else if (d < 0 && std::isfinite(root_hi_[j]) &&
-               std::abs(root_x_[j] - root_hi_[j]) <= 1e-6) {
-      new_lo = std::max(new_lo, root_hi_[j] - reach);
-    } else {
-      continue;
-    }
-    if (new_lo == root_lo_[j] && new_hi == root_hi_[j]) continue;
-    root_lo_[j] = new_lo;
-    root_hi_[j] = new_hi;
+  for (const ColumnTightening& t :
+       ReducedCostTightenings(*root_lp_, result_.objective, problem_.integer,
+                              root_lo_, root_hi_)) {
+    const int32_t j = t.col;
+    root_lo_[j] = t.lo;
+    root_hi_[j] = t.hi;
     ++result_.columns_fixed;
+    // A column the current node's branching changed gets its new root
+    // bounds from the next ApplyBounds (node changes meet root bounds).
     if (!is_dirty_[j]) {
       cols.push_back(j);
-      lo.push_back(new_lo);
-      hi.push_back(new_hi);
-      cur_lo_[j] = new_lo;
-      cur_hi_[j] = new_hi;
+      lo.push_back(t.lo);
+      hi.push_back(t.hi);
+      cur_lo_[j] = t.lo;
+      cur_hi_[j] = t.hi;
     }
   }
   if (!cols.empty()) backend_->SetColumnBounds(cols, lo, hi);
@@ -817,10 +805,7 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
       if (PrunedByBound(bound)) return NodeOutcome::kPruned;
     }
     result_.root_bound = bound;
-    have_root_ = true;
-    root_bound_ = bound;
-    root_x_ = lp.x;
-    root_d_ = lp.reduced_costs;
+    root_lp_ = RootLpSolution{bound, lp.x, lp.reduced_costs};
     ReducedCostFixing();
   }
   node->bound = bound;
