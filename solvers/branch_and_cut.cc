@@ -364,14 +364,14 @@ BranchAndCut::Impl::Impl(MixedIntegerProblem problem, LpBackend* backend,
   root_lo_ = problem_.lp.col_lo();
   root_hi_ = problem_.lp.col_hi();
   is_dirty_.assign(cols, 0);
-  cut_pool_.emplace(problem_.lp.num_cols(), problem_.lp.num_rows(),
-                    CutPoolOptions{options_.cut_violation_tolerance,
-                                   options_.cut_age_limit});
-  branching_.emplace(problem_.integer, problem_.branch_priority,
-                     ReliabilityBranchingOptions{
-                         options_.integrality_tolerance,
-                         options_.strong_branching_candidates,
-                         options_.strong_branching_reliability});
+  cut_pool_.emplace(
+      problem_.lp.num_cols(), problem_.lp.num_rows(),
+      CutPoolOptions{options_.cut_violation_tolerance, options_.cut_age_limit});
+  branching_.emplace(
+      problem_.integer, problem_.branch_priority,
+      ReliabilityBranchingOptions{options_.integrality_tolerance,
+                                  options_.strong_branching_candidates,
+                                  options_.strong_branching_reliability});
   implications_.emplace(problem_.lp.num_cols(), problem_.implications);
 }
 
@@ -535,7 +535,8 @@ void BranchAndCut::Impl::ReducedCostFixing() {
   if (!cols.empty()) backend_->SetColumnBounds(cols, lo, hi);
 }
 
-void BranchAndCut::Impl::ApplyBounds(const BranchAndBoundNode& node, bool* feasible) {
+void BranchAndCut::Impl::ApplyBounds(const BranchAndBoundNode& node,
+                                     bool* feasible) {
   *feasible = true;
   std::vector<int32_t> cols;
   std::vector<double> lo, hi;

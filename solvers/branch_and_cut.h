@@ -44,8 +44,9 @@
 //      first LP of every `heuristic_frequency`-th node;
 //   5. branch.
 // Cuts are global (valid for every node; kRootOnly separators run at the
-// root, where their cuts are global): once separated they stay in a pool; rows that stay slack for `cut_age_limit` consecutive LP solves are
-// removed from the LP (not from the pool) and re-added when violated again.
+// root, where their cuts are global): once separated they stay in a pool; rows
+// that stay slack for `cut_age_limit` consecutive LP solves are removed from
+// the LP (not from the pool) and re-added when violated again.
 //
 // Bounds
 // ------
@@ -79,6 +80,30 @@
 // stays in L, `lp_failures` counts it, and a search that dropped nodes ends
 // as kLpFailures instead of kOptimal or kInfeasible. The LP backend's time
 // limit is lowered to the search's if it is larger.
+//
+// Parts
+// -----
+// This file is the whole contract for callers. The search loop (ProcessNode,
+// Solve, the limits, the log) is branch_and_cut.cc; the parts it is built
+// from have headers of their own, each stating its part of the above:
+//   node_queue.h           the node (bound changes, depth, pseudocost
+//                          bookkeeping, parent basis) and the best-bound open
+//                          list with its tie rule (lowest bound, then id);
+//   cut_pool.h             the global cut pool: dedup, LP row <-> pool id,
+//                          aging of slack rows, re-adding violated cuts;
+//   branching.h            pseudocosts, candidates by branch_priority,
+//                          strong-branching probes, reliability branching,
+//                          children with their implied bounds;
+//   reduced_cost_fixing.h  the root bounds an incumbent implies;
+//   cut_separator.h        the separators of AddSeparator.
+// The incumbent and the primal heuristic (SetIncumbent, the solutions of
+// CheckIntegral and Heuristic, the heuristic schedule) stay in the search:
+// every new incumbent moves the cutoff (the node in process may be pruned
+// right after), writes a log line and triggers reduced-cost fixing, so a
+// separate part would have to call back into the search for each of these.
+// Reduced-cost fixing is split the other way: its maths is a function of
+// the root LP and the incumbent (reduced_cost_fixing.h); the search applies
+// the bounds it returns.
 #pragma once
 
 #include <cstdint>

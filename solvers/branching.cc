@@ -134,16 +134,17 @@ int32_t ReliabilityBranching::SelectColumn(
     if (fa != fb) return fa > fb;
     return a.col < b.col;
   });
-  const size_t probes = std::min(
-      unreliable.size(),
-      static_cast<size_t>(options_.strong_branching_candidates));
+  const size_t probes =
+      std::min(unreliable.size(),
+               static_cast<size_t>(options_.strong_branching_candidates));
   // The gain of an infeasible child: far above any real one.
   const double big = 1e6 * std::max(1.0, std::abs(bound));
   for (size_t p = 0; p < probes; ++p) {
     if (out_of_time()) break;
     BranchCandidate& c = candidates[unreliable[p]];
     const double v = x[c.col];
-    const double down = ProbeBound(lp, c.col, -kInf, std::floor(v), base, stats);
+    const double down =
+        ProbeBound(lp, c.col, -kInf, std::floor(v), base, stats);
     const double up = ProbeBound(lp, c.col, std::ceil(v), kInf, base, stats);
     if (std::isnan(down) || std::isnan(up)) continue;
     const double gain_down =
@@ -184,8 +185,7 @@ const std::vector<int32_t>& BranchImplications::ImpliedByUp(int32_t b) const {
   return by_up_[static_cast<size_t>(b)];
 }
 
-const std::vector<int32_t>& BranchImplications::ImpliedByDown(
-    int32_t c) const {
+const std::vector<int32_t>& BranchImplications::ImpliedByDown(int32_t c) const {
   return by_down_[static_cast<size_t>(c)];
 }
 

@@ -59,9 +59,10 @@ double NodeQueue::BestBound() const {
 }
 
 int64_t NodeQueue::CountBelow(double cutoff) const {
-  return std::count_if(
-      open_.begin(), open_.end(),
-      [cutoff](const BranchAndBoundNode* node) { return node->bound < cutoff; });
+  return std::count_if(open_.begin(), open_.end(),
+                       [cutoff](const BranchAndBoundNode* node) {
+                         return node->bound < cutoff;
+                       });
 }
 
 }  // namespace coverwalk

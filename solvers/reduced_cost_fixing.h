@@ -28,7 +28,7 @@ namespace coverwalk {
 // The root LP after its cut loop, as reduced-cost fixing reads it.
 struct RootLpSolution {
   double bound = -std::numeric_limits<double>::infinity();  // L
-  std::vector<double> x;              // size n
+  std::vector<double> x;                                    // size n
   std::vector<double> reduced_costs;  // d, size n (lp_backend.h's signs)
 };
 

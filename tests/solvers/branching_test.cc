@@ -48,7 +48,7 @@ TEST(Pseudocosts, DirectionWithoutHistoryUsesTheMeanOfAllObservations) {
   pc.Record(0, false, 1.0);
   pc.Record(1, true, 2.0);
   pc.Record(1, true, 6.0);
-  EXPECT_EQ(pc.Average(), 3.0);        // (1 + 2 + 6) / 3
+  EXPECT_EQ(pc.Average(), 3.0);           // (1 + 2 + 6) / 3
   EXPECT_EQ(pc.Estimate(0, true), 3.0);   // column 0 has no up history
   EXPECT_EQ(pc.Estimate(2, false), 3.0);  // column 2 has none at all
   EXPECT_EQ(pc.Estimate(1, true), 4.0);
@@ -199,8 +199,8 @@ TEST_F(StrongBranchingTest, EmptyChildIntervalIsInfiniteWithoutASolve) {
 }
 
 TEST_F(StrongBranchingTest, InfeasibleChildIsInfinite) {
-  backend_->AddRows(std::vector<LpRow>{LpRow{1.5, kLpInfinity, {{0, 1.0},
-                                                                {1, 1.0}}}});
+  backend_->AddRows(
+      std::vector<LpRow>{LpRow{1.5, kLpInfinity, {{0, 1.0}, {1, 1.0}}}});
   // Now x0 + x1 = 1.5 with x0 <= 1: x1 <= 0 is infeasible.
   EXPECT_EQ(ProbeBound(lp_, 1, -kInf, 0.0, {}, &stats_), kInf);
   EXPECT_EQ(stats_.lps, 1);
@@ -232,8 +232,8 @@ TEST_F(StrongBranchingTest, WithoutStrongBranchingTheMostFractionalWins) {
 
 TEST_F(StrongBranchingTest, ReliableCandidatesAreNotProbedAgain) {
   ReliabilityBranching branching(integer_, priority_, {});  // reliability 1
-  branching.SelectColumn(root_.x, -18.0, base_, lp_, [] { return false; },
-                         &stats_);
+  branching.SelectColumn(
+      root_.x, -18.0, base_, lp_, [] { return false; }, &stats_);
   ASSERT_EQ(stats_.lps, 4);
   StrongBranchingStats second;
   const int32_t col = branching.SelectColumn(
@@ -254,8 +254,9 @@ TEST_F(StrongBranchingTest, OutOfTimeStopsTheProbes) {
 
 TEST_F(StrongBranchingTest, IntegralPointHasNoBranchColumn) {
   ReliabilityBranching branching(integer_, priority_, {});
-  EXPECT_EQ(branching.SelectColumn(std::vector<double>{1, 0, 1, 0}, -18.0,
-                                   base_, lp_, [] { return false; }, &stats_),
+  EXPECT_EQ(branching.SelectColumn(
+                std::vector<double>{1, 0, 1, 0}, -18.0, base_, lp_,
+                [] { return false; }, &stats_),
             -1);
 }
 
@@ -297,10 +298,10 @@ TEST(CreateChildren, UpChildIsPreferredFromOneHalf) {
   NodeQueue queue;
   BranchAndBoundNode* parent = queue.NewNode();
   const BranchImplications none(2, {});
-  EXPECT_TRUE(CreateChildren(*parent, 1, 0.5, none, &queue)
-                  .preferred->branched_up);
-  EXPECT_FALSE(CreateChildren(*parent, 1, 0.49, none, &queue)
-                   .preferred->branched_up);
+  EXPECT_TRUE(
+      CreateChildren(*parent, 1, 0.5, none, &queue).preferred->branched_up);
+  EXPECT_FALSE(
+      CreateChildren(*parent, 1, 0.49, none, &queue).preferred->branched_up);
 }
 
 TEST(CreateChildren, UpOnABinaryAlsoSetsItsImpliedColumnsToAtLeastOne) {
@@ -340,7 +341,8 @@ TEST(CreateChildren, DownToZeroOnAnImpliedColumnAlsoSetsItsBinariesToZero) {
 }
 
 TEST(BranchImplications, ListsImpliedColumnsBothWays) {
-  const std::vector<std::pair<int32_t, int32_t>> pairs = {{0, 3}, {1, 3}, {0, 2}};
+  const std::vector<std::pair<int32_t, int32_t>> pairs = {
+      {0, 3}, {1, 3}, {0, 2}};
   const BranchImplications implications(4, pairs);
   EXPECT_EQ(implications.ImpliedByUp(0), (std::vector<int32_t>{3, 2}));
   EXPECT_EQ(implications.ImpliedByDown(3), (std::vector<int32_t>{0, 1}));

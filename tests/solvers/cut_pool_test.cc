@@ -57,7 +57,7 @@ class CutPoolTest : public ::testing::Test {
   std::unique_ptr<LpBackend> backend_;
 };
 
-const LpRow kSlackCut{-kLpInfinity, 5.0, {{0, 1.0}}};            // x0 <= 5
+const LpRow kSlackCut{-kLpInfinity, 5.0, {{0, 1.0}}};           // x0 <= 5
 const LpRow kTightCut{1.0, kLpInfinity, {{0, 1.0}, {1, 1.0}}};  // x0+x1 >= 1
 const std::vector<double> kViolatesSlackCut = {6, 0, 0};
 const std::vector<double> kViolatesTightCut = {0, 0, 1};
@@ -179,9 +179,9 @@ TEST_F(CutPoolTest, AgedOutCutIsReaddedWhenViolatedAgain) {
   ASSERT_EQ(Offer(&pool, kSlackCut, kViolatesSlackCut), 1);
   SolveAndAge(&pool);
   ASSERT_FALSE(pool.in_lp(0));
-  EXPECT_EQ(pool.AddViolatedPoolCuts(std::vector<double>{4, 0, 0},
-                                     backend_.get()),
-            0);  // satisfied: stays out
+  EXPECT_EQ(
+      pool.AddViolatedPoolCuts(std::vector<double>{4, 0, 0}, backend_.get()),
+      0);  // satisfied: stays out
   EXPECT_EQ(pool.AddViolatedPoolCuts(kViolatesSlackCut, backend_.get()), 1);
   EXPECT_TRUE(pool.in_lp(0));
   EXPECT_EQ(backend_->num_rows(), kBaseRows + 1);

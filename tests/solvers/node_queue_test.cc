@@ -57,13 +57,13 @@ TEST(NodeQueue, EqualBoundsPopInIdOrderWhateverThePushOrder) {
 
 TEST(NodeQueue, BoundThenIdOrderHoldsWhenPushesAndPopsInterleave) {
   NodeQueue queue;
-  OpenNode(&queue, 2.0);                   // id 0
-  OpenNode(&queue, 1.0);                   // id 1
+  OpenNode(&queue, 2.0);  // id 0
+  OpenNode(&queue, 1.0);  // id 1
   EXPECT_EQ(queue.PopBest()->id, 1);
-  OpenNode(&queue, 2.0);                   // id 2
-  OpenNode(&queue, 0.5);                   // id 3
+  OpenNode(&queue, 2.0);  // id 2
+  OpenNode(&queue, 0.5);  // id 3
   EXPECT_EQ(queue.PopBest()->id, 3);
-  EXPECT_EQ(queue.PopBest()->id, 0);       // bound 2, lower id than 2
+  EXPECT_EQ(queue.PopBest()->id, 0);  // bound 2, lower id than 2
   EXPECT_EQ(queue.PopBest()->id, 2);
   EXPECT_TRUE(queue.empty());
 }

@@ -62,15 +62,15 @@ TEST(ReducedCostFixing, ExactQuotientIsNotLostToRoundOff) {
 }
 
 TEST(ReducedCostFixing, NothingWhenTheBoundWouldNotMove) {
-  EXPECT_TRUE(Fix(0, 2.0, 0, 3, 17.0).empty());  // already x <= 3
+  EXPECT_TRUE(Fix(0, 2.0, 0, 3, 17.0).empty());   // already x <= 3
   EXPECT_TRUE(Fix(0, 1.0, 0, 3, 100.0).empty());  // reach beyond hi
 }
 
 TEST(ReducedCostFixing, NothingForSmallReducedCostsOrColumnsOffTheirBound) {
-  EXPECT_TRUE(Fix(0, 1e-7, 0, 10, 10.5).empty());  // |d| <= 1e-7
-  EXPECT_TRUE(Fix(0.5, 2.0, 0, 10, 11.0).empty());  // not at the lower bound
+  EXPECT_TRUE(Fix(0, 1e-7, 0, 10, 10.5).empty());    // |d| <= 1e-7
+  EXPECT_TRUE(Fix(0.5, 2.0, 0, 10, 11.0).empty());   // not at the lower bound
   EXPECT_TRUE(Fix(9.5, -2.0, 0, 10, 11.0).empty());  // not at the upper bound
-  EXPECT_TRUE(Fix(0, -2.0, 0, 10, 11.0).empty());  // d < 0 at the lower bound
+  EXPECT_TRUE(Fix(0, -2.0, 0, 10, 11.0).empty());    // d < 0 at the lower bound
   EXPECT_TRUE(Fix(0, 2.0, -kInf, 10, 11.0).empty());  // infinite bound
 }
 
