@@ -19,6 +19,10 @@ add_library(coverwalk_solvers
   shortest_paths.cc
   walk.cc
   branch_and_cut.cc
+  node_queue.cc
+  cut_pool.cc
+  branching.cc
+  reduced_cost_fixing.cc
   connectivity_separator.cc
   cut_separator.cc
   cgl_separator.cc

@@ -4,16 +4,18 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
-#include <queue>
+#include <optional>
 #include <sstream>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 #include "core/check.h"
 #include "core/errors.h"
+#include "solvers/branching.h"
+#include "solvers/cut_pool.h"
+#include "solvers/node_queue.h"
+#include "solvers/reduced_cost_fixing.h"
 
 namespace coverwalk {
 
@@ -27,84 +29,6 @@ using Clock = std::chrono::steady_clock;
 
 double SecondsSince(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
-// A column bound set by branching (applied on top of the root bounds).
-struct BoundChange {
-  int32_t col = -1;
-  double lo = -kInf;
-  double hi = kInf;
-};
-
-struct Node {
-  int64_t id = 0;
-  int32_t depth = 0;
-  double bound = -kInf;  // lower bound inherited from the parent
-  std::vector<BoundChange> changes;  // sorted by col, one entry per col
-  // Pseudocost bookkeeping: the branching that created the node.
-  int32_t branched_col = -1;
-  bool branched_up = false;
-  double branched_fraction = 0.0;  // distance moved (f or 1 - f)
-  // The parent's final LP basis (Clp), restored when the node is taken
-  // from the open list (a dive child starts from the parent's anyway).
-  std::shared_ptr<const LpWarmStart> warm;
-};
-
-struct NodeOrder {
-  bool operator()(const Node* a, const Node* b) const {
-    if (a->bound != b->bound) return a->bound > b->bound;  // min-heap
-    return a->id > b->id;
-  }
-};
-
-struct PoolCut {
-  LpRow row;
-  bool in_lp = false;
-};
-
-uint64_t HashRow(const LpRow& row) {
-  uint64_t h = 1469598103934665603ull;
-  auto mix = [&h](uint64_t v) {
-    h ^= v;
-    h *= 1099511628211ull;
-  };
-  auto bits = [](double d) {
-    uint64_t u;
-    std::memcpy(&u, &d, sizeof u);
-    return u;
-  };
-  mix(bits(row.lo));
-  mix(bits(row.hi));
-  for (const LpTerm& t : row.terms) {
-    mix(static_cast<uint64_t>(t.index));
-    mix(bits(t.value));
-  }
-  return h;
-}
-
-bool SameRow(const LpRow& a, const LpRow& b) {
-  if (a.lo != b.lo || a.hi != b.hi || a.terms.size() != b.terms.size()) {
-    return false;
-  }
-  for (size_t k = 0; k < a.terms.size(); ++k) {
-    if (a.terms[k].index != b.terms[k].index ||
-        a.terms[k].value != b.terms[k].value) {
-      return false;
-    }
-  }
-  return true;
-}
-
-double RowActivity(const LpRow& row, std::span<const double> x) {
-  double sum = 0.0;
-  for (const LpTerm& t : row.terms) sum += t.value * x[t.index];
-  return sum;
-}
-
-// How far x is outside [lo, hi] of the row (0 when inside).
-double RowViolation(const LpRow& row, std::span<const double> x) {
-  const double a = RowActivity(row, x);
-  return std::max({0.0, row.lo - a, a - row.hi});
 }
 
 std::string FormatValue(double v) {
@@ -324,35 +248,27 @@ class BranchAndCut::Impl {
   double LpBound(const LpResult& lp) const;
   // `x` with its integer columns rounded to integers.
   std::vector<double> RoundedOnIntegers(std::span<const double> x) const;
-  // One pseudocost observation: bound gain per unit of distance moved.
-  void RecordPseudocost(int32_t col, bool up, double gain_per_unit);
+  // The search's time limit has passed.
+  bool OutOfTime() const;
   bool LimitReached();
-  void ApplyBounds(const Node& node, bool* feasible);
-  NodeOutcome ProcessNode(Node* node, std::vector<Node*>* children);
+  void ApplyBounds(const BranchAndBoundNode& node, bool* feasible);
+  NodeOutcome ProcessNode(BranchAndBoundNode* node, NodeChildren* children);
   bool IsIntegral(std::span<const double> x) const;
   // Checks `solution` against the original LP and integrality; returns an
   // empty string when feasible, else what is violated.
   std::string Infeasibility(std::span<const double> solution) const;
   void OfferSolution(std::span<const double> solution, bool from_heuristic);
   void RunHeuristic(std::span<const double> x);
-  int32_t AddCuts(std::vector<LpRow>* cuts, std::span<const double> x);
   // callbacks->SeparateFractional and the separators on the LP point of a
   // node at `depth`; returns the number of rows added to the LP.
   int32_t SeparateFractional(const LpResult& lp, int32_t depth, int32_t round);
   // Open nodes that the incumbent does not prune.
   int64_t UnprunedOpenNodes() const;
-  int32_t ReaddPoolCuts(std::span<const double> x);
-  void AgeCuts(const LpResult& lp);
   void ReducedCostFixing();
-  // Branching column at an LP point of bound `bound` (reliability
-  // branching: strong branching on unreliable candidates).
+  // Branching column at an LP point of bound `bound` whose basis is
+  // `base` (branching.h); strong-branching LPs are counted in result_.
   int32_t SelectBranchColumn(std::span<const double> x, double bound,
                              const LpWarmStart& base);
-  // The bound of the LP with column `col` restricted to [lo, hi] (+inf if
-  // infeasible, NaN if the LP failed); restores the bounds.
-  // Each probe starts from `base` (the node's basis) when it is not empty.
-  double ProbeBound(int32_t col, double lo, double hi, const LpWarmStart& base);
-  void UpdatePseudocost(const Node& node, double bound);
   double GlobalBound() const;
   void Log(bool force, const char* event);
   // True (and the bound remembered) when a node of this bound is pruned.
@@ -371,30 +287,19 @@ class BranchAndCut::Impl {
   std::vector<double> cur_lo_, cur_hi_;    // as loaded in the backend
   std::vector<int32_t> dirty_;  // columns whose current bounds != root
   std::vector<uint8_t> is_dirty_;
-  std::vector<std::vector<int32_t>> implied_by_up_;   // b -> c (b=1 => c>=1)
-  std::vector<std::vector<int32_t>> implied_by_down_;  // c -> b (c=0 => b=0)
   bool integral_objective_ = false;
 
-  int32_t base_rows_ = 0;
-  std::vector<PoolCut> pool_;
-  std::unordered_multimap<uint64_t, int32_t> pool_index_;
-  std::vector<int32_t> lp_row_cut_;  // LP row - base_rows_ -> pool id
-  std::vector<int32_t> lp_row_age_;
+  // Built once the problem and the options are validated.
+  std::optional<CutPool> cut_pool_;
+  std::optional<ReliabilityBranching> branching_;
+  std::optional<BranchImplications> implications_;
 
-  std::vector<double> pc_sum_[2];
-  std::vector<int32_t> pc_count_[2];
-  double pc_total_sum_ = 0.0;
-  int64_t pc_total_count_ = 0;
+  // The root LP after its cuts, for reduced-cost fixing; set when the
+  // root is branched.
+  std::optional<RootLpSolution> root_lp_;
 
-  // Root LP data for reduced-cost fixing.
-  bool have_root_ = false;
-  double root_bound_ = -kInf;
-  std::vector<double> root_x_, root_d_;
-
-  std::priority_queue<Node*, std::vector<Node*>, NodeOrder> open_;
-  std::vector<std::unique_ptr<Node>> node_store_;
+  NodeQueue queue_;
   double current_bound_ = kInf;  // bound of the node in process
-  int64_t next_node_id_ = 0;
 
   BranchAndCutResult result_;
   bool incomplete_ = false;  // nodes dropped without a bound
@@ -432,8 +337,6 @@ BranchAndCut::Impl::Impl(MixedIntegerProblem problem, LpBackend* backend,
                      std::to_string(problem_.branch_priority.size()) +
                      " entries for " + std::to_string(cols) + " columns");
   }
-  implied_by_up_.resize(cols);
-  implied_by_down_.resize(cols);
   for (const auto& [b, c] : problem_.implications) {
     if (b < 0 || c < 0 || static_cast<size_t>(b) >= cols ||
         static_cast<size_t>(c) >= cols || b == c) {
@@ -448,8 +351,6 @@ BranchAndCut::Impl::Impl(MixedIntegerProblem problem, LpBackend* backend,
                        ") needs a binary first and an integer >= 0 second "
                        "column");
     }
-    implied_by_up_[b].push_back(c);
-    implied_by_down_[c].push_back(b);
   }
   integral_objective_ = true;
   for (int32_t j = 0; j < problem_.lp.num_cols(); ++j) {
@@ -462,12 +363,16 @@ BranchAndCut::Impl::Impl(MixedIntegerProblem problem, LpBackend* backend,
   }
   root_lo_ = problem_.lp.col_lo();
   root_hi_ = problem_.lp.col_hi();
-  for (int d = 0; d < 2; ++d) {
-    pc_sum_[d].assign(cols, 0.0);
-    pc_count_[d].assign(cols, 0);
-  }
   is_dirty_.assign(cols, 0);
-  base_rows_ = problem_.lp.num_rows();
+  cut_pool_.emplace(
+      problem_.lp.num_cols(), problem_.lp.num_rows(),
+      CutPoolOptions{options_.cut_violation_tolerance, options_.cut_age_limit});
+  branching_.emplace(
+      problem_.integer, problem_.branch_priority,
+      ReliabilityBranchingOptions{options_.integrality_tolerance,
+                                  options_.strong_branching_candidates,
+                                  options_.strong_branching_reliability});
+  implications_.emplace(problem_.lp.num_cols(), problem_.implications);
 }
 
 double BranchAndCut::Impl::Cutoff() const {
@@ -501,15 +406,6 @@ std::vector<double> BranchAndCut::Impl::RoundedOnIntegers(
     if (problem_.integer[j]) rounded[j] = std::round(rounded[j]);
   }
   return rounded;
-}
-
-void BranchAndCut::Impl::RecordPseudocost(int32_t col, bool up,
-                                          double gain_per_unit) {
-  const int d = up ? 1 : 0;
-  pc_sum_[d][col] += gain_per_unit;
-  ++pc_count_[d][col];
-  pc_total_sum_ += gain_per_unit;
-  ++pc_total_count_;
 }
 
 double BranchAndCut::Impl::RoundBound(double bound) const {
@@ -614,44 +510,33 @@ void BranchAndCut::Impl::RunHeuristic(std::span<const double> x) {
 }
 
 void BranchAndCut::Impl::ReducedCostFixing() {
-  if (!options_.reduced_cost_fixing || !have_root_ || !result_.has_solution) {
+  if (!options_.reduced_cost_fixing || !root_lp_ || !result_.has_solution) {
     return;
   }
-  const double slack = result_.objective - root_bound_;
-  if (!(slack >= 0.0) || !std::isfinite(slack)) return;
   std::vector<int32_t> cols;
   std::vector<double> lo, hi;
-  for (int32_t j = 0; j < n(); ++j) {
-    if (!problem_.integer[j]) continue;
-    const double d = root_d_[static_cast<size_t>(j)];
-    if (std::abs(d) <= 1e-7) continue;
-    const double reach = std::floor(slack / std::abs(d) + 1e-6);
-    double new_lo = root_lo_[j], new_hi = root_hi_[j];
-    if (d > 0 && std::isfinite(root_lo_[j]) &&
-        std::abs(root_x_[j] - root_lo_[j]) <= 1e-6) {
-      new_hi = std::min(new_hi, root_lo_[j] + reach);
-    } else if (d < 0 && std::isfinite(root_hi_[j]) &&
-               std::abs(root_x_[j] - root_hi_[j]) <= 1e-6) {
-      new_lo = std::max(new_lo, root_hi_[j] - reach);
-    } else {
-      continue;
-    }
-    if (new_lo == root_lo_[j] && new_hi == root_hi_[j]) continue;
-    root_lo_[j] = new_lo;
-    root_hi_[j] = new_hi;
+  for (const ColumnTightening& t :
+       ReducedCostTightenings(*root_lp_, result_.objective, problem_.integer,
+                              root_lo_, root_hi_)) {
+    const int32_t j = t.col;
+    root_lo_[j] = t.lo;
+    root_hi_[j] = t.hi;
     ++result_.columns_fixed;
+    // A column the current node's branching changed gets its new root
+    // bounds from the next ApplyBounds (node changes meet root bounds).
     if (!is_dirty_[j]) {
       cols.push_back(j);
-      lo.push_back(new_lo);
-      hi.push_back(new_hi);
-      cur_lo_[j] = new_lo;
-      cur_hi_[j] = new_hi;
+      lo.push_back(t.lo);
+      hi.push_back(t.hi);
+      cur_lo_[j] = t.lo;
+      cur_hi_[j] = t.hi;
     }
   }
   if (!cols.empty()) backend_->SetColumnBounds(cols, lo, hi);
 }
 
-void BranchAndCut::Impl::ApplyBounds(const Node& node, bool* feasible) {
+void BranchAndCut::Impl::ApplyBounds(const BranchAndBoundNode& node,
+                                     bool* feasible) {
   *feasible = true;
   std::vector<int32_t> cols;
   std::vector<double> lo, hi;
@@ -689,45 +574,11 @@ void BranchAndCut::Impl::ApplyBounds(const Node& node, bool* feasible) {
   if (!cols.empty()) backend_->SetColumnBounds(cols, lo, hi);
 }
 
-int32_t BranchAndCut::Impl::AddCuts(std::vector<LpRow>* cuts,
-                                    std::span<const double> x) {
-  std::vector<LpRow> rows;
-  for (LpRow& cut : *cuts) {
-    LpRow row = internal::ValidatedLpRow("BranchAndCut: cut", 0, cut, n());
-    if (RowViolation(row, x) <= options_.cut_violation_tolerance) continue;
-    const uint64_t h = HashRow(row);
-    int32_t id = -1;
-    auto [begin, end] = pool_index_.equal_range(h);
-    for (auto it = begin; it != end; ++it) {
-      if (SameRow(pool_[static_cast<size_t>(it->second)].row, row)) {
-        id = it->second;
-        break;
-      }
-    }
-    if (id >= 0 && pool_[static_cast<size_t>(id)].in_lp) continue;
-    if (id < 0) {
-      id = static_cast<int32_t>(pool_.size());
-      pool_.push_back({row, false});
-      pool_index_.emplace(h, id);
-      ++result_.cuts_added;
-    } else {
-      ++result_.cuts_from_pool;
-    }
-    pool_[static_cast<size_t>(id)].in_lp = true;
-    lp_row_cut_.push_back(id);
-    lp_row_age_.push_back(0);
-    rows.push_back(std::move(row));
-  }
-  cuts->clear();
-  if (!rows.empty()) backend_->AddRows(rows);
-  return static_cast<int32_t>(rows.size());
-}
-
 int32_t BranchAndCut::Impl::SeparateFractional(const LpResult& lp,
                                                int32_t depth, int32_t round) {
   std::vector<LpRow> cuts;
   callbacks_->SeparateFractional(lp.x, &cuts);
-  int32_t added = AddCuts(&cuts, lp.x);
+  int32_t added = cut_pool_->AddCuts(&cuts, lp.x, backend_);
   SeparationContext context;
   context.x = lp.x;
   context.lp_result = &lp;
@@ -738,190 +589,39 @@ int32_t BranchAndCut::Impl::SeparateFractional(const LpResult& lp,
   for (size_t k = 0; k < separators_.size(); ++k) {
     CutSeparator* separator = separators_[k];
     if (separator->scope() == CutScope::kRootOnly && depth > 0) continue;
-    if (SecondsSince(start_) >= options_.time_limit_seconds) break;
+    if (OutOfTime()) break;
     context.lp = &backend_->model();
     cuts.clear();
     separator->Separate(context, &cuts);
-    const int64_t before = result_.cuts_added;
-    added += AddCuts(&cuts, lp.x);
-    separator_added_[k] += result_.cuts_added - before;
+    const int64_t before = cut_pool_->stats().added;
+    added += cut_pool_->AddCuts(&cuts, lp.x, backend_);
+    separator_added_[k] += cut_pool_->stats().added - before;
   }
   return added;
 }
 
 int64_t BranchAndCut::Impl::UnprunedOpenNodes() const {
-  const double cutoff = Cutoff();
-  int64_t count = 0;
-  // The open list is a heap; count on a copy.
-  auto heap = open_;
-  while (!heap.empty()) {
-    if (heap.top()->bound < cutoff) ++count;
-    heap.pop();
-  }
-  return count;
-}
-
-int32_t BranchAndCut::Impl::ReaddPoolCuts(std::span<const double> x) {
-  std::vector<LpRow> rows;
-  for (size_t id = 0; id < pool_.size(); ++id) {
-    PoolCut& cut = pool_[id];
-    if (cut.in_lp) continue;
-    if (RowViolation(cut.row, x) <= options_.cut_violation_tolerance) {
-      continue;
-    }
-    cut.in_lp = true;
-    lp_row_cut_.push_back(static_cast<int32_t>(id));
-    lp_row_age_.push_back(0);
-    rows.push_back(cut.row);
-    ++result_.cuts_from_pool;
-  }
-  if (!rows.empty()) backend_->AddRows(rows);
-  return static_cast<int32_t>(rows.size());
-}
-
-void BranchAndCut::Impl::AgeCuts(const LpResult& lp) {
-  std::vector<int32_t> remove;
-  const LpModel& model = backend_->model();
-  for (size_t k = 0; k < lp_row_cut_.size(); ++k) {
-    const int32_t row = base_rows_ + static_cast<int32_t>(k);
-    const double a = lp.row_activity[static_cast<size_t>(row)];
-    const double tol = 1e-6 * std::max(1.0, std::abs(a));
-    const bool tight = std::abs(a - model.row_lo(row)) <= tol ||
-                       std::abs(a - model.row_hi(row)) <= tol ||
-                       std::abs(lp.row_duals[static_cast<size_t>(row)]) > 1e-9;
-    lp_row_age_[k] = tight ? 0 : lp_row_age_[k] + 1;
-    if (lp_row_age_[k] >= options_.cut_age_limit) remove.push_back(row);
-  }
-  if (remove.empty()) return;
-  std::vector<int32_t> keep_cut, keep_age;
-  size_t r = 0;
-  for (size_t k = 0; k < lp_row_cut_.size(); ++k) {
-    const int32_t row = base_rows_ + static_cast<int32_t>(k);
-    if (r < remove.size() && remove[r] == row) {
-      pool_[static_cast<size_t>(lp_row_cut_[k])].in_lp = false;
-      ++r;
-      continue;
-    }
-    keep_cut.push_back(lp_row_cut_[k]);
-    keep_age.push_back(lp_row_age_[k]);
-  }
-  lp_row_cut_ = std::move(keep_cut);
-  lp_row_age_ = std::move(keep_age);
-  backend_->RemoveRows(remove);
-  result_.cuts_removed += static_cast<int64_t>(remove.size());
-}
-
-double BranchAndCut::Impl::ProbeBound(int32_t col, double lo, double hi,
-                                      const LpWarmStart& base) {
-  const double old_lo = cur_lo_[col], old_hi = cur_hi_[col];
-  const double new_lo = std::max(lo, old_lo), new_hi = std::min(hi, old_hi);
-  if (new_lo > new_hi) return kInf;  // the child's bounds are empty
-  if (!base.empty()) backend_->RestoreWarmStart(base);
-  backend_->SetColumnBounds(col, new_lo, new_hi);
-  const LpResult lp = backend_->Solve();
-  backend_->SetColumnBounds(col, old_lo, old_hi);
-  ++result_.lp_solves;
-  ++result_.strong_branching_lps;
-  result_.lp_iterations += lp.iterations;
-  result_.lp_seconds += lp.seconds;
-  if (lp.status == LpStatus::kInfeasible) return kInf;
-  if (!lp.optimal()) return std::numeric_limits<double>::quiet_NaN();
-  return LpBound(lp);
+  return queue_.CountBelow(Cutoff());
 }
 
 int32_t BranchAndCut::Impl::SelectBranchColumn(std::span<const double> x,
                                                double bound,
                                                const LpWarmStart& base) {
-  struct Candidate {
-    int32_t col;
-    double f;
-    double score;
-    bool reliable;
-  };
-  std::vector<Candidate> candidates;
-  int32_t best_class = std::numeric_limits<int32_t>::min();
-  const double avg =
-      pc_total_count_ > 0 ? pc_total_sum_ / pc_total_count_ : 1.0;
-  for (int32_t j = 0; j < n(); ++j) {
-    if (!problem_.integer[j]) continue;
-    const double f = x[j] - std::floor(x[j]);
-    if (f <= options_.integrality_tolerance ||
-        f >= 1.0 - options_.integrality_tolerance) {
-      continue;
-    }
-    const int32_t cls = problem_.branch_priority[j];
-    if (cls < best_class) continue;
-    if (cls > best_class) {
-      candidates.clear();
-      best_class = cls;
-    }
-    const double down_pc =
-        pc_count_[0][j] > 0 ? pc_sum_[0][j] / pc_count_[0][j] : avg;
-    const double up_pc =
-        pc_count_[1][j] > 0 ? pc_sum_[1][j] / pc_count_[1][j] : avg;
-    const double score =
-        std::max(down_pc * f, 1e-6) * std::max(up_pc * (1.0 - f), 1e-6);
-    const bool reliable =
-        std::min(pc_count_[0][j], pc_count_[1][j]) >=
-        options_.strong_branching_reliability;
-    candidates.push_back({j, f, score, reliable});
-  }
-  if (candidates.empty()) return -1;
-  // Strong branching on the unreliable candidates with the best scores
-  // (ties: most fractional, then lowest column).
-  std::vector<size_t> unreliable;
-  for (size_t k = 0; k < candidates.size(); ++k) {
-    if (!candidates[k].reliable) unreliable.push_back(k);
-  }
-  std::sort(unreliable.begin(), unreliable.end(), [&](size_t p, size_t q) {
-    const Candidate& a = candidates[p];
-    const Candidate& b = candidates[q];
-    if (a.score != b.score) return a.score > b.score;
-    const double fa = std::min(a.f, 1.0 - a.f), fb = std::min(b.f, 1.0 - b.f);
-    if (fa != fb) return fa > fb;
-    return a.col < b.col;
-  });
-  const size_t probes = std::min(
-      unreliable.size(),
-      static_cast<size_t>(options_.strong_branching_candidates));
-  const double big = 1e6 * std::max(1.0, std::abs(bound));
-  for (size_t p = 0; p < probes; ++p) {
-    if (SecondsSince(start_) >= options_.time_limit_seconds) break;
-    Candidate& c = candidates[unreliable[p]];
-    const double v = x[c.col];
-    const double down = ProbeBound(c.col, -kInf, std::floor(v), base);
-    const double up = ProbeBound(c.col, std::ceil(v), kInf, base);
-    if (std::isnan(down) || std::isnan(up)) continue;
-    const double gain_down = std::isfinite(down) ? std::max(0.0, down - bound)
-                                                 : big;
-    const double gain_up = std::isfinite(up) ? std::max(0.0, up - bound) : big;
-    if (std::isfinite(down)) RecordPseudocost(c.col, false, gain_down / c.f);
-    if (std::isfinite(up)) RecordPseudocost(c.col, true, gain_up / (1.0 - c.f));
-    c.score = std::max(gain_down, 1e-6) * std::max(gain_up, 1e-6);
-  }
-  int32_t best = -1;
-  double best_score = -1.0;
-  for (const Candidate& c : candidates) {
-    if (c.score > best_score) {
-      best = c.col;
-      best_score = c.score;
-    }
-  }
-  return best;
-}
-
-void BranchAndCut::Impl::UpdatePseudocost(const Node& node, double bound) {
-  if (node.branched_col < 0 || !std::isfinite(bound) ||
-      !std::isfinite(node.bound) || node.branched_fraction <= 0.0) {
-    return;
-  }
-  RecordPseudocost(node.branched_col, node.branched_up,
-                   std::max(0.0, bound - node.bound) / node.branched_fraction);
+  const ProbeLp probe_lp{backend_,
+                         [this](const LpResult& lp) { return LpBound(lp); }};
+  StrongBranchingStats stats;
+  const int32_t col = branching_->SelectColumn(
+      x, bound, base, probe_lp, [this] { return OutOfTime(); }, &stats);
+  result_.lp_solves += stats.lps;
+  result_.strong_branching_lps += stats.lps;
+  result_.lp_iterations += stats.iterations;
+  result_.lp_seconds += stats.seconds;
+  return col;
 }
 
 double BranchAndCut::Impl::GlobalBound() const {
   double bound = std::min({current_bound_, dropped_min_, cutoff_pruned_min_});
-  if (!open_.empty()) bound = std::min(bound, open_.top()->bound);
+  bound = std::min(bound, queue_.BestBound());
   bound = std::max(bound, options_.known_lower_bound);
   // A known lower bound above a solution would be a caller's error; never
   // report a bound above the incumbent.
@@ -950,12 +650,16 @@ void BranchAndCut::Impl::Log(bool force, const char* event) {
                      .c_str());
   }
   std::fprintf(stderr, " cuts %lld lps %lld time %.2f s\n",
-               static_cast<long long>(result_.cuts_added),
+               static_cast<long long>(cut_pool_->stats().added),
                static_cast<long long>(result_.lp_solves), t);
 }
 
+bool BranchAndCut::Impl::OutOfTime() const {
+  return SecondsSince(start_) >= options_.time_limit_seconds;
+}
+
 bool BranchAndCut::Impl::LimitReached() {
-  if (time_up_ || SecondsSince(start_) >= options_.time_limit_seconds) {
+  if (time_up_ || OutOfTime()) {
     result_.status = BranchAndCutStatus::kTimeLimit;
     return true;
   }
@@ -978,8 +682,8 @@ bool BranchAndCut::Impl::LimitReached() {
 }
 
 BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
-    Node* node, std::vector<Node*>* children) {
-  children->clear();
+    BranchAndBoundNode* node, NodeChildren* children) {
+  *children = {};
   ++result_.nodes;
   result_.max_depth = std::max<int64_t>(result_.max_depth, node->depth);
   const bool root = node->depth == 0 && result_.nodes == 1;
@@ -997,7 +701,7 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
   double bound = node->bound;
   bool first_solve = true;
   while (true) {
-    if (SecondsSince(start_) >= options_.time_limit_seconds) {
+    if (OutOfTime()) {
       // Leave the node open with what is known.
       node->bound = std::max(node->bound, bound);
       return NodeOutcome::kFailed;
@@ -1026,11 +730,11 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
       }
       return NodeOutcome::kPruned;
     }
-    AgeCuts(lp);
+    cut_pool_->AgeLpRows(lp, backend_);
     const double lp_bound = LpBound(lp);
     bound = std::max(node->bound, lp_bound);
     if (first_solve) {
-      UpdatePseudocost(*node, lp_bound);
+      RecordNodeGain(*node, lp_bound, &branching_->pseudocosts());
       if (root) result_.root_lp_bound = lp_bound;
       first_solve = false;
     }
@@ -1057,8 +761,9 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
       ++result_.lazy_rejections;
       ++result_.cut_rounds;
       // Cuts must cut off the LP point (the integral x is within tolerance
-      // of it).
-      const int32_t added = AddCuts(&cuts, lp.x) + ReaddPoolCuts(lp.x);
+      // of it). The new cuts first, then the pool's.
+      int32_t added = cut_pool_->AddCuts(&cuts, lp.x, backend_);
+      added += cut_pool_->AddViolatedPoolCuts(lp.x, backend_);
       CW_CHECK(added > 0,
                "BranchAndCut: CheckIntegral rejected an integral point "
                "without a violated cut");
@@ -1087,7 +792,7 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
                 std::max(1.0, std::abs(bound));
     if (rounds >= max_rounds || tailing) break;
     const auto sep_start = Clock::now();
-    int32_t added = ReaddPoolCuts(lp.x);
+    int32_t added = cut_pool_->AddViolatedPoolCuts(lp.x, backend_);
     if (added == 0) added = SeparateFractional(lp, node->depth, rounds);
     result_.separation_seconds += SecondsSince(sep_start);
     if (added == 0) break;
@@ -1101,10 +806,7 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
       if (PrunedByBound(bound)) return NodeOutcome::kPruned;
     }
     result_.root_bound = bound;
-    have_root_ = true;
-    root_bound_ = bound;
-    root_x_ = lp.x;
-    root_d_ = lp.reduced_costs;
+    root_lp_ = RootLpSolution{bound, lp.x, lp.reduced_costs};
     ReducedCostFixing();
   }
   node->bound = bound;
@@ -1114,52 +816,8 @@ BranchAndCut::Impl::NodeOutcome BranchAndCut::Impl::ProcessNode(
   const int32_t col = SelectBranchColumn(lp.x, bound, *warm);
   if (!warm->empty()) backend_->RestoreWarmStart(*warm);
   CW_CHECK(col >= 0, "BranchAndCut: fractional point without a branch column");
-  const double v = lp.x[col];
-  const double f = v - std::floor(v);
-  auto make_child = [&](bool up) {
-    auto child = std::make_unique<Node>();
-    child->id = next_node_id_++;
-    child->depth = node->depth + 1;
-    child->bound = bound;
-    child->branched_col = col;
-    child->branched_up = up;
-    child->branched_fraction = up ? 1.0 - f : f;
-    std::vector<BoundChange> extra;
-    if (up) {
-      extra.push_back({col, std::ceil(v), kInf});
-      if (std::ceil(v) >= 1.0) {
-        for (const int32_t c : implied_by_up_[col]) extra.push_back({c, 1.0, kInf});
-      }
-    } else {
-      extra.push_back({col, -kInf, std::floor(v)});
-      if (std::floor(v) <= 0.0) {
-        for (const int32_t b : implied_by_down_[col]) {
-          extra.push_back({b, -kInf, 0.0});
-        }
-      }
-    }
-    child->changes = node->changes;
-    for (const BoundChange& e : extra) {
-      auto it = std::lower_bound(
-          child->changes.begin(), child->changes.end(), e.col,
-          [](const BoundChange& c, int32_t j) { return c.col < j; });
-      if (it != child->changes.end() && it->col == e.col) {
-        it->lo = std::max(it->lo, e.lo);
-        it->hi = std::min(it->hi, e.hi);
-      } else {
-        child->changes.insert(it, e);
-      }
-    }
-    Node* raw = child.get();
-    node_store_.push_back(std::move(child));
-    return raw;
-  };
-  const bool prefer_up = f >= 0.5 || !implied_by_up_[col].empty();
-  Node* preferred = make_child(prefer_up);
-  Node* other = make_child(!prefer_up);
-  if (!warm->empty()) other->warm = warm;
-  children->push_back(preferred);
-  children->push_back(other);
+  *children = CreateChildren(*node, col, lp.x[col], *implications_, &queue_);
+  if (!warm->empty()) children->other->warm = warm;
   return NodeOutcome::kBranched;
 }
 
@@ -1176,28 +834,24 @@ BranchAndCutResult BranchAndCut::Impl::Solve() {
   cur_lo_ = root_lo_;
   cur_hi_ = root_hi_;
 
-  auto root = std::make_unique<Node>();
-  root->id = next_node_id_++;
-  open_.push(root.get());
-  node_store_.push_back(std::move(root));
+  queue_.Push(queue_.NewNode());
   // The root's bound is -inf until its LP is solved: the start line shows
   // no bound (or the known one), never the incumbent's.
   if (result_.has_solution) Log(true, "start");
   result_.status = BranchAndCutStatus::kOptimal;
   bool stopped = false;
-  Node* next = nullptr;
-  std::vector<Node*> children;
-  while (next != nullptr || !open_.empty()) {
+  BranchAndBoundNode* next = nullptr;
+  NodeChildren children;
+  while (next != nullptr || !queue_.empty()) {
     if (LimitReached()) {
       stopped = true;
-      if (next != nullptr) open_.push(next);
+      if (next != nullptr) queue_.Push(next);
       break;
     }
-    Node* node = next;
+    BranchAndBoundNode* node = next;
     next = nullptr;
     if (node == nullptr) {
-      node = open_.top();
-      open_.pop();
+      node = queue_.PopBest();
       // A jump in the tree: start from the parent's basis when the LP still
       // has the rows it had then (cuts may have come and gone).
       if (node->warm != nullptr) {
@@ -1221,13 +875,13 @@ BranchAndCutResult BranchAndCut::Impl::Solve() {
     }
     if (outcome == NodeOutcome::kFailed) {
       // Time ran out inside the node: keep it open for the final bound.
-      open_.push(node);
+      queue_.Push(node);
       current_bound_ = kInf;
       continue;
     }
     if (outcome == NodeOutcome::kBranched) {
-      next = children[0];
-      open_.push(children[1]);
+      next = children.preferred;
+      queue_.Push(children.other);
       current_bound_ = next->bound;
     } else {
       current_bound_ = kInf;
@@ -1236,6 +890,9 @@ BranchAndCutResult BranchAndCut::Impl::Solve() {
   }
   current_bound_ = kInf;
   result_.open_nodes = UnprunedOpenNodes();
+  result_.cuts_added = cut_pool_->stats().added;
+  result_.cuts_from_pool = cut_pool_->stats().from_pool;
+  result_.cuts_removed = cut_pool_->stats().removed;
   for (size_t k = 0; k < separators_.size(); ++k) {
     const CutSeparatorStats& st = separators_[k]->stats();
     result_.separators.push_back({separators_[k]->name(), st.calls, st.cuts,
