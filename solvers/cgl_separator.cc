@@ -31,6 +31,32 @@ namespace {
 // Generator indices of CglSeparatorStats::generator_*.
 enum : int { kGomory, kMir, kTwomir, kZeroHalf, kKnapsack, kClique };
 
+// A generator of `kind`, set up as this separator uses it.
+std::unique_ptr<CglCutGenerator> MakeGenerator(int kind) {
+  switch (kind) {
+    case kGomory: {
+      auto gomory = std::make_unique<CglGomory>();
+      gomory->setLimitAtRoot(1000);
+      gomory->setLimit(1000);
+      return gomory;
+    }
+    case kMir:
+      return std::make_unique<CglMixedIntegerRounding2>();
+    case kTwomir:
+      return std::make_unique<CglTwomir>();
+    case kZeroHalf:
+      return std::make_unique<CglZeroHalf>();
+    case kKnapsack:
+      return std::make_unique<CglKnapsackCover>();
+    default: {
+      auto clique = std::make_unique<CglClique>();
+      clique->setStarCliqueReport(false);
+      clique->setRowCliqueReport(false);
+      return clique;
+    }
+  }
+}
+
 double ToCoin(double v) {
   if (v == kLpInfinity) return COIN_DBL_MAX;
   if (v == -kLpInfinity) return -COIN_DBL_MAX;
@@ -218,43 +244,12 @@ void CglSeparator::DoSeparate(const SeparationContext& context,
     const OsiSolverInterface& solver =
         clones[static_cast<size_t>(k)] ? *clones[static_cast<size_t>(k)] : si;
     const auto start = std::chrono::steady_clock::now();
-    switch (job.kind) {
-      case kGomory: {
-        CglGomory gomory;
-        gomory.setLimitAtRoot(1000);
-        gomory.setLimit(1000);
-        gomory.generateCuts(solver, job.cuts, info);
-        break;
-      }
-      case kMir: {
-        CglMixedIntegerRounding2 mir;
-        mir.generateCuts(solver, job.cuts, info);
-        break;
-      }
-      case kTwomir: {
-        CglTwomir twomir;
-        twomir.generateCuts(solver, job.cuts, info);
-        break;
-      }
-      case kZeroHalf: {
-        CglZeroHalf zero_half;
-        zero_half.refreshSolver(const_cast<OsiSolverInterface*>(&solver));
-        zero_half.generateCuts(solver, job.cuts, info);
-        break;
-      }
-      case kKnapsack: {
-        CglKnapsackCover knapsack;
-        knapsack.generateCuts(solver, job.cuts, info);
-        break;
-      }
-      case kClique: {
-        CglClique clique;
-        clique.setStarCliqueReport(false);
-        clique.setRowCliqueReport(false);
-        clique.generateCuts(solver, job.cuts, info);
-        break;
-      }
+    const std::unique_ptr<CglCutGenerator> generator = MakeGenerator(job.kind);
+    if (job.kind == kZeroHalf) {
+      static_cast<CglZeroHalf&>(*generator).refreshSolver(
+          const_cast<OsiSolverInterface*>(&solver));
     }
+    generator->generateCuts(solver, job.cuts, info);
     job.seconds = std::chrono::duration<double>(
                       std::chrono::steady_clock::now() - start)
                       .count();

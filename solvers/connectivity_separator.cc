@@ -13,6 +13,7 @@
 
 #include "core/check.h"
 #include "core/errors.h"
+#include "solvers/disjoint_sets.h"
 
 namespace coverwalk {
 
@@ -28,14 +29,6 @@ using FlowGraph = boost::adjacency_list<
                         boost::property<boost::edge_reverse_t,
                                         FlowTraits::edge_descriptor>>>>;
 
-int32_t Find(std::vector<int32_t>& parent, int32_t i) {
-  while (parent[static_cast<size_t>(i)] != i) {
-    parent[static_cast<size_t>(i)] =
-        parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
-    i = parent[static_cast<size_t>(i)];
-  }
-  return i;
-}
 
 }  // namespace
 
@@ -114,8 +107,8 @@ int32_t ConnectivitySeparator::SupportComponents(
     const GraphArc& arc = graph_.arcs[static_cast<size_t>(a)];
     touched[static_cast<size_t>(arc.tail)] = 1;
     touched[static_cast<size_t>(arc.head)] = 1;
-    const int32_t p = Find(parent, arc.tail);
-    const int32_t q = Find(parent, arc.head);
+    const int32_t p = FindSetRoot(parent, arc.tail);
+    const int32_t q = FindSetRoot(parent, arc.head);
     if (p != q) parent[static_cast<size_t>(std::max(p, q))] = std::min(p, q);
   }
   component->assign(static_cast<size_t>(n), -1);
@@ -123,7 +116,7 @@ int32_t ConnectivitySeparator::SupportComponents(
   int32_t count = 0;
   for (int32_t i = 0; i < n; ++i) {
     if (!touched[static_cast<size_t>(i)]) continue;
-    const int32_t r = Find(parent, i);
+    const int32_t r = FindSetRoot(parent, i);
     if (id_of_root[static_cast<size_t>(r)] < 0) {
       id_of_root[static_cast<size_t>(r)] = count++;
     }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "solvers/disjoint_sets.h"
 
 namespace coverwalk {
 namespace {
@@ -98,14 +99,6 @@ class EdgeList {
   std::vector<std::pair<int32_t, int32_t>> edges_;
 };
 
-int32_t Find(std::vector<int32_t>& parent, int32_t i) {
-  while (parent[static_cast<std::size_t>(i)] != i) {
-    int32_t& p = parent[static_cast<std::size_t>(i)];
-    p = parent[static_cast<std::size_t>(p)];  // path halving
-    i = p;
-  }
-  return i;
-}
 
 // Adds edges until the graph is connected: while node 0's component S is not
 // everything, the closest pair (u in S, v not in S) by (distance, u, v).
@@ -114,17 +107,17 @@ void Connect(const std::vector<Point>& points, EdgeList* edges) {
   std::vector<int32_t> parent(static_cast<std::size_t>(n));
   for (int32_t i = 0; i < n; ++i) parent[static_cast<std::size_t>(i)] = i;
   for (const auto& [a, b] : edges->edges()) {
-    parent[static_cast<std::size_t>(Find(parent, a))] = Find(parent, b);
+    parent[static_cast<std::size_t>(FindSetRoot(parent, a))] = FindSetRoot(parent, b);
   }
   while (true) {
-    const int32_t root = Find(parent, 0);
+    const int32_t root = FindSetRoot(parent, 0);
     double best = std::numeric_limits<double>::infinity();
     int32_t best_u = -1;
     int32_t best_v = -1;
     for (int32_t u = 0; u < n; ++u) {
-      if (Find(parent, u) != root) continue;
+      if (FindSetRoot(parent, u) != root) continue;
       for (int32_t v = 0; v < n; ++v) {
-        if (Find(parent, v) == root) continue;
+        if (FindSetRoot(parent, v) == root) continue;
         const double d = SquaredDistance(points[static_cast<std::size_t>(u)],
                                          points[static_cast<std::size_t>(v)]);
         if (d < best) {  // strict: ties keep the lowest (u, v)
@@ -136,7 +129,7 @@ void Connect(const std::vector<Point>& points, EdgeList* edges) {
     }
     if (best_u < 0) return;  // one component
     edges->Add(best_u, best_v);
-    parent[static_cast<std::size_t>(Find(parent, best_v))] = root;
+    parent[static_cast<std::size_t>(FindSetRoot(parent, best_v))] = root;
   }
 }
 

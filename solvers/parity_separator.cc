@@ -9,6 +9,7 @@
 
 #include "core/check.h"
 #include "core/errors.h"
+#include "solvers/disjoint_sets.h"
 #include "solvers/gomory_hu_tree.h"
 
 namespace coverwalk {
@@ -21,14 +22,6 @@ inline int32_t Coefficient(int32_t m, int32_t s) {
   return v <= 0 ? 0 : (v + 1) / 2;
 }
 
-int32_t Find(std::vector<int32_t>& parent, int32_t i) {
-  while (parent[static_cast<size_t>(i)] != i) {
-    parent[static_cast<size_t>(i)] =
-        parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
-    i = parent[static_cast<size_t>(i)];
-  }
-  return i;
-}
 
 uint64_t HashSet(const std::vector<uint8_t>& in_set) {
   uint64_t h = 1469598103934665603ull;
@@ -335,8 +328,8 @@ void ParitySeparator::DoSeparate(const SeparationContext& context,
       for (const int32_t a : support_arcs_) {
         if (x[static_cast<size_t>(a)] <= threshold) continue;
         const GraphArc& arc = graph_.arcs[static_cast<size_t>(a)];
-        const int32_t p = Find(parent, local[static_cast<size_t>(arc.tail)]);
-        const int32_t q = Find(parent, local[static_cast<size_t>(arc.head)]);
+        const int32_t p = FindSetRoot(parent, local[static_cast<size_t>(arc.tail)]);
+        const int32_t q = FindSetRoot(parent, local[static_cast<size_t>(arc.head)]);
         used[static_cast<size_t>(local[static_cast<size_t>(arc.tail)])] = 1;
         used[static_cast<size_t>(local[static_cast<size_t>(arc.head)])] = 1;
         if (p != q) parent[static_cast<size_t>(std::max(p, q))] = std::min(p, q);
@@ -344,7 +337,7 @@ void ParitySeparator::DoSeparate(const SeparationContext& context,
       std::vector<std::vector<int32_t>> members(static_cast<size_t>(ns));
       for (int32_t i = 0; i < ns; ++i) {
         if (used[static_cast<size_t>(i)]) {
-          members[static_cast<size_t>(Find(parent, i))].push_back(i);
+          members[static_cast<size_t>(FindSetRoot(parent, i))].push_back(i);
         }
       }
       for (const auto& comp : members) {
