@@ -137,6 +137,9 @@ void ReadSolver(ConfigMap& root, PostmanSolverOptions* solver) {
             &solver->search.strong_branching_candidates, Range::AtLeast(0));
   map->Read("restricted_search_runs", &solver->restricted_search.max_runs,
             Range::AtLeast(0));
+  map->Read("restricted_search_time_fraction",
+            &solver->restricted_search.max_time_fraction,
+            Range::OpenClosed(0, 1));
   map->Read("usage_cuts", &solver->connectivity.usage_cuts);
   map->Read("group_cutset_cuts", &solver->connectivity.group_cutset_cuts);
   map->Read("parity_cuts", &solver->parity_cuts);
@@ -726,6 +729,8 @@ std::string ExperimentConfigYaml(const ExperimentConfig& config,
         std::to_string(s.search.strong_branching_candidates));
   y.Key(2, "restricted_search_runs",
         std::to_string(s.restricted_search.max_runs));
+  y.Key(2, "restricted_search_time_fraction",
+        FormatNumber(s.restricted_search.max_time_fraction));
   y.Key(2, "usage_cuts", Bool(s.connectivity.usage_cuts));
   y.Key(2, "group_cutset_cuts", Bool(s.connectivity.group_cutset_cuts));
   y.Key(2, "parity_cuts", Bool(s.parity_cuts));

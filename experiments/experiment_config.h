@@ -110,6 +110,8 @@
 //     max_cut_rounds_root: 100
 //     max_cut_rounds_node: 10
 //     strong_branching_candidates: 8   # 0 = pseudocosts only
+//     restricted_search_runs: 30       # RINS-like runs of the exact mode
+//     restricted_search_time_fraction: 1  # their total share of time_limit
 //     usage_cuts: true           # x(delta+(S)) >= y_a
 //     group_cutset_cuts: true    # x(delta+(S)) + x(R outside S) >= 1
 //     parity_cuts: true          # odd-cut inequalities (parity_separator.h)

@@ -168,15 +168,20 @@ class ExactCallbacks : public BranchAndCutCallbacks {
       if (found) {
         for (const int32_t a : found->arcs) keep[static_cast<size_t>(a)] = 1;
       }
-      // No run may outlast the search's own time limit.
-      const double remaining =
-          options_.search.time_limit_seconds - SecondsSince(start_);
+      // No run may outlast the search's own time limit, nor the runs
+      // together their share of it.
+      const double remaining = std::min(
+          options_.search.time_limit_seconds - SecondsSince(start_),
+          rs.max_time_fraction * options_.search.time_limit_seconds -
+              restricted_seconds_);
       if (keep != last_keep_ && remaining > 0.0) {  // a new neighbourhood
         ++runs_;
         last_keep_ = keep;
         restricted_.search.time_limit_seconds = std::min(
             options_.restricted_search.time_limit_seconds, remaining);
+        const auto run_start = Clock::now();
         std::optional<Walk> w = SolveRestricted(reduced_, keep, restricted_);
+        restricted_seconds_ += SecondsSince(run_start);
         if (w && LeavesDepot(reduced_, *w) &&
             (!found || w->cost < found->cost)) {
           found = std::move(w);
@@ -202,6 +207,7 @@ class ExactCallbacks : public BranchAndCutCallbacks {
   Walk best_;
   int32_t max_runs_ = 0;
   int32_t runs_ = 0;
+  double restricted_seconds_ = 0.0;  // spent in restricted runs
   int64_t calls_ = 0;
   std::vector<uint8_t> last_keep_;
 };

@@ -28,6 +28,10 @@ struct RestrictedSearchOptions {
   // limit keeps runs deterministic; the time limit is a backstop.
   int64_t node_limit = 400;
   double time_limit_seconds = 10.0;
+  // All runs of one exact search together may take at most this fraction
+  // of the search's time limit (the rest is the tree's, which is what lifts
+  // the bound). In (0, 1].
+  double max_time_fraction = 1.0;
   // x_a above this keeps arc a (in [0, 1)).
   double support_tolerance = 1e-6;
 

@@ -650,6 +650,8 @@ void ExpectSameConfig(const ExperimentConfig& a, const ExperimentConfig& b) {
   EXPECT_EQ(s.search.strong_branching_candidates,
             t.search.strong_branching_candidates);
   EXPECT_EQ(s.restricted_search.max_runs, t.restricted_search.max_runs);
+  EXPECT_EQ(s.restricted_search.max_time_fraction,
+            t.restricted_search.max_time_fraction);
   EXPECT_EQ(s.connectivity.usage_cuts, t.connectivity.usage_cuts);
   EXPECT_EQ(s.connectivity.group_cutset_cuts, t.connectivity.group_cutset_cuts);
   EXPECT_EQ(s.parity_cuts, t.parity_cuts);
@@ -736,6 +738,7 @@ TEST(ExperimentConfigYaml, EveryKeyAwayFromItsDefaultRoundTrips) {
       "  max_cut_rounds_node: 3\n"
       "  strong_branching_candidates: 2\n"
       "  restricted_search_runs: 4\n"
+      "  restricted_search_time_fraction: 0.3\n"
       "  usage_cuts: false\n"
       "  group_cutset_cuts: true\n"
       "  parity_cuts: false\n"
