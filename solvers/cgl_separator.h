@@ -2,7 +2,8 @@
 // CBC) as a CutSeparator of the project's branch-and-cut: Gomory mixed-
 // integer cuts (CglGomory), mixed-integer rounding (CglMixedIntegerRounding2),
 // two-step MIR (CglTwomir), zero-half (CglZeroHalf), knapsack covers
-// (CglKnapsackCover) and cliques (CglClique) for the binary columns.
+// (CglKnapsackCover) and cliques (CglClique) for the binary columns; MIR is
+// off by default (see CglSeparatorOptions).
 //
 // How the LP reaches Cgl: the node's LP as loaded in the backend (rows with
 // the cuts in the LP, the root's column bounds) is copied into an
@@ -40,16 +41,19 @@ namespace coverwalk {
 
 struct CglSeparatorOptions {
   bool gomory = true;                  // needs a basis (Clp)
-  bool mixed_integer_rounding = true;  // CglMixedIntegerRounding2
+  // CglMixedIntegerRounding2: off by default: on a tubes graph it took
+  // 23.6 s over 21 root rounds for no cut at all (and none on the ship
+  // stern or the rural postman instances either).
+  bool mixed_integer_rounding = false;
   bool two_step_mir = true;            // CglTwomir; needs a basis (Clp)
   bool zero_half = true;               // CglZeroHalf
   bool knapsack_cover = true;          // binary columns only
   bool clique = true;                  // binary columns only
-  int32_t max_cuts_per_round = 200;    // >= 1
+  int32_t max_cuts_per_round = 50;     // >= 1
   double min_efficacy = 1e-4;          // violation / ||a||, > 0
   double max_dynamism = 1e7;           // max |a| / min |a|, >= 1
   // Calls (root cut rounds) after which the separator stops. >= 0.
-  int32_t max_rounds = 50;
+  int32_t max_rounds = 25;
   // Threads for the generators of one round (each on its own copy of the
   // LP); the cuts are merged in generator order, so they do not depend on
   // it. 0 = the hardware's count. >= 0.
