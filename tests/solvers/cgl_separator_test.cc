@@ -16,44 +16,21 @@
 #include "solvers/postman_model.h"
 #include "solvers/postman_solver.h"
 #include "tests/solvers/postman_catalogue.h"
+#include "tests/solvers/separation_support.h"
 
 namespace coverwalk {
 namespace {
 
-double Activity(const LpRow& row, std::span<const double> x) {
-  double sum = 0.0;
-  for (const LpTerm& t : row.terms) sum += t.value * x[static_cast<size_t>(t.index)];
-  return sum;
-}
+using test::Activity;
 
 bool Satisfied(const LpRow& row, std::span<const double> x, double tol) {
   const double a = Activity(row, x);
   return a >= row.lo - tol && a <= row.hi + tol;
 }
 
-struct Relaxation {
-  PostmanModel model;
-  std::unique_ptr<LpBackend> backend;
-  LpResult result;
-  SeparationContext Context() const {
-    SeparationContext c;
-    c.x = result.x;
-    c.lp = &backend->model();
-    c.lp_result = &result;
-    c.backend = backend.get();
-    c.integer = model.integer;
-    return c;
-  }
-};
-
-std::unique_ptr<Relaxation> Solve(const CoverageGraph& g, LpBackendKind kind) {
-  auto r = std::make_unique<Relaxation>();
-  r->model = BuildPostmanModel(g);
-  r->backend = MakeLpBackend(kind);
-  r->backend->Load(r->model.lp);
-  r->result = r->backend->Solve();
-  EXPECT_TRUE(r->result.optimal()) << r->result.BriefReport();
-  return r;
+std::unique_ptr<test::SolvedRelaxation> Solve(const CoverageGraph& g,
+                                              LpBackendKind kind) {
+  return test::SolveRelaxation(g, kind);
 }
 
 test::RandomInstanceOptions Bigger() {

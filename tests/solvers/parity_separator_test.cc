@@ -20,6 +20,7 @@
 #include "solvers/postman_model.h"
 #include "solvers/postman_solver.h"
 #include "tests/solvers/postman_catalogue.h"
+#include "tests/solvers/separation_support.h"
 #include "tests/test_support.h"
 
 namespace coverwalk {
@@ -43,38 +44,8 @@ std::vector<std::vector<int32_t>> RowsOf(const CoverageGraph& graph) {
   return rows;
 }
 
-double Activity(const LpRow& row, const std::vector<double>& x) {
-  double sum = 0.0;
-  for (const LpTerm& t : row.terms) sum += t.value * x[static_cast<size_t>(t.index)];
-  return sum;
-}
-
-// The LP relaxation of IP (1) solved by Clp, kept for a separation context.
-struct SolvedLp {
-  PostmanModel model;
-  std::unique_ptr<LpBackend> backend;
-  LpResult result;
-
-  SeparationContext Context() const {
-    SeparationContext c;
-    c.x = result.x;
-    c.lp = &backend->model();
-    c.lp_result = &result;
-    c.backend = backend.get();
-    c.integer = model.integer;
-    return c;
-  }
-};
-
-std::unique_ptr<SolvedLp> SolveRelaxation(const CoverageGraph& graph) {
-  auto s = std::make_unique<SolvedLp>();
-  s->model = BuildPostmanModel(graph);
-  s->backend = MakeLpBackend(LpBackendKind::kClp);
-  s->backend->Load(s->model.lp);
-  s->result = s->backend->Solve();
-  EXPECT_TRUE(s->result.optimal()) << s->result.BriefReport();
-  return s;
-}
+using test::Activity;
+using test::SolveRelaxation;
 
 // Depot 0 joined to node 1 both ways (no targets); the edge {1, 2} is
 // required (target 0 seen by 1 -> 2 and 2 -> 1).
