@@ -420,22 +420,13 @@ void ParitySeparator::DoSeparate(const SeparationContext& context,
     if (static_cast<int32_t>(order.size()) > options_.max_tree_sets) {
       order.resize(static_cast<size_t>(options_.max_tree_sets));
     }
-    // Children lists for subtree enumeration.
-    std::vector<std::vector<int32_t>> children(static_cast<size_t>(ns));
-    for (int32_t v = 1; v < ns; ++v) {
-      children[static_cast<size_t>(tree.parent[static_cast<size_t>(v)])]
-          .push_back(v);
-    }
-    std::vector<int32_t> stack;
+    std::vector<uint8_t> side;
     for (const int32_t v : order) {
+      tree.SubtreeOf(v, &side);
       std::vector<uint8_t> s(static_cast<size_t>(n), 0);
-      stack.assign(1, v);
-      while (!stack.empty()) {
-        const int32_t u = stack.back();
-        stack.pop_back();
-        s[static_cast<size_t>(nodes[static_cast<size_t>(u)])] = 1;
-        for (const int32_t c : children[static_cast<size_t>(u)]) {
-          stack.push_back(c);
+      for (int32_t u = 0; u < ns; ++u) {
+        if (side[static_cast<size_t>(u)]) {
+          s[static_cast<size_t>(nodes[static_cast<size_t>(u)])] = 1;
         }
       }
       offer(std::move(s));

@@ -212,7 +212,6 @@ class ExactCallbacks : public BranchAndCutCallbacks {
   std::vector<uint8_t> last_keep_;
 };
 
-// `problem` is copied: the callbacks keep referring to the PostmanMip.
 // The separators of both models besides connectivity. Cgl runs first in a
 // round: it derives its cuts from the LP whose vertex x is, so its copy of
 // the basis re-solves without pivots; rows the others add this round would
@@ -221,13 +220,17 @@ struct ModelSeparators {
   std::unique_ptr<ParitySeparator> parity;
   std::unique_ptr<CglSeparator> cgl;
 
+  // `ip1`: for IP (1), where the families run only with ip1_cuts.
   ModelSeparators(const CoverageGraph& reduced, const PostmanMip& mip,
-                  const PostmanSolverOptions& options) {
-    if (options.parity_cuts) {
+                  const PostmanSolverOptions& options, bool ip1) {
+    const bool allowed = !ip1 || options.ip1_cuts;
+    if (allowed && options.parity_cuts) {
       parity = std::make_unique<ParitySeparator>(reduced, mip.coverage_rows,
                                                  options.parity);
     }
-    if (options.cgl_cuts) cgl = std::make_unique<CglSeparator>(options.cgl);
+    if (allowed && options.cgl_cuts) {
+      cgl = std::make_unique<CglSeparator>(options.cgl);
+    }
   }
   // In running order: Cgl, then `connectivity` (may be null), then parity.
   std::vector<CutSeparator*> list(CutSeparator* connectivity = nullptr) const {
@@ -239,6 +242,7 @@ struct ModelSeparators {
   }
 };
 
+// `problem` is copied: the callbacks keep referring to the PostmanMip.
 BranchAndCutResult RunSearch(MixedIntegerProblem problem,
                              BranchAndCutCallbacks* callbacks,
                              const std::vector<CutSeparator*>& separators,
@@ -373,10 +377,7 @@ PostmanSolution SolveApproximatePostman(const CoverageGraph& graph,
   const PostmanMip layout = BuildApproximatePostmanMip(
       prepared.reduced, prepared.presolve.rows, prepared.original_arc);
   ApproximateCallbacks callbacks(prepared.reduced, layout, options.heuristic);
-  PostmanSolverOptions ip1_options = options;
-  ip1_options.parity_cuts = options.parity_cuts && options.ip1_cuts;
-  ip1_options.cgl_cuts = options.cgl_cuts && options.ip1_cuts;
-  ModelSeparators separators(prepared.reduced, layout, ip1_options);
+  ModelSeparators separators(prepared.reduced, layout, options, /*ip1=*/true);
   BranchAndCutOptions search = options.search;
   search.time_limit_seconds = std::max(
       1e-3, options.search.time_limit_seconds - SecondsSince(start));
@@ -488,7 +489,7 @@ PostmanSolution SolveExactPostman(const CoverageGraph& graph,
   exact_options.search.time_limit_seconds = search.time_limit_seconds;
   ExactCallbacks callbacks(prepared.reduced, layout, exact_options);
   if (have_incumbent) callbacks.SetBestWalk(incumbent_walk);
-  ModelSeparators separators(prepared.reduced, layout, options);
+  ModelSeparators separators(prepared.reduced, layout, options, /*ip1=*/false);
   const std::vector<CutSeparator*> list =
       separators.list(callbacks.separator());
   const auto search_start = Clock::now();
