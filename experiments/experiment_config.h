@@ -114,6 +114,7 @@
 //     restricted_search_time_fraction: 1  # their total share of time_limit
 //     usage_cuts: true           # x(delta+(S)) >= y_a
 //     group_cutset_cuts: true    # x(delta+(S)) + x(R outside S) >= 1
+//     row_flow_cuts: false       # group-cutset sets by one max-flow per row
 //     parity_cuts: true          # odd-cut inequalities (parity_separator.h)
 //     cgl_cuts: true             # Cgl Gomory/MIR/zero-half/... at the root
 //     ip1_cuts: false            # the two above in IP (1) too

@@ -246,6 +246,8 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   config.planner.threads = args.threads;
   // Cgl's generators run side by side (results do not depend on it).
   config.solver.cgl.threads = args.threads;
+  config.solver.connectivity.threads = args.threads;
+  config.solver.restricted_search.threads = args.threads;
   config.planner.progress = !args.quiet;
   config.solver.search.verbosity =
       args.quiet ? 0 : std::max(config.solver.search.verbosity, 1);

@@ -174,6 +174,8 @@ int RunSolve(const SolveArgs& args, std::ostream& out) {
                      "cores)");
   }
   options.cgl.threads = args.threads;
+  options.connectivity.threads = args.threads;
+  options.restricted_search.threads = args.threads;
   options.search.time_limit_seconds = args.time_limit;
   options.search.relative_gap = args.gap;
   options.search.verbosity = args.quiet ? 0 : 1;

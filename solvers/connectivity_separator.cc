@@ -1,6 +1,8 @@
 #include "solvers/connectivity_separator.h"
 
 #include <algorithm>
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/push_relabel_max_flow.hpp>
 #include <cmath>
 #include <numeric>
 #include <set>
@@ -8,11 +10,9 @@
 #include <utility>
 #include <vector>
 
-#include <boost/graph/adjacency_list.hpp>
-#include <boost/graph/push_relabel_max_flow.hpp>
-
 #include "core/check.h"
 #include "core/errors.h"
+#include "core/parallel_for.h"
 #include "solvers/disjoint_sets.h"
 
 namespace coverwalk {
@@ -29,6 +29,70 @@ using FlowGraph = boost::adjacency_list<
                         boost::property<boost::edge_reverse_t,
                                         FlowTraits::edge_descriptor>>>>;
 
+// The support arcs between vertices of the flow graph (vertex[node] >= 0),
+// capacities x_a; with `super_source`, one more vertex (the last) with an
+// arc of capacity 0 to every other vertex, returned in `source_arcs`.
+FlowGraph BuildFlowGraph(
+    const CoverageGraph& graph, std::span<const double> x,
+    double support_tolerance, const std::vector<int32_t>& vertex,
+    int32_t num_vertices, bool super_source,
+    std::vector<FlowTraits::edge_descriptor>* source_arcs) {
+  FlowGraph g(static_cast<size_t>(num_vertices + (super_source ? 1 : 0)));
+  auto capacity = boost::get(boost::edge_capacity, g);
+  auto reverse = boost::get(boost::edge_reverse, g);
+  auto add = [&](int32_t u, int32_t v, double c) {
+    const auto e = boost::add_edge(u, v, g).first;
+    const auto r = boost::add_edge(v, u, g).first;
+    capacity[e] = c;
+    capacity[r] = 0.0;
+    reverse[e] = r;
+    reverse[r] = e;
+    return e;
+  };
+  for (int32_t a = 0; a < graph.num_arcs(); ++a) {
+    if (x[a] <= support_tolerance) continue;
+    const GraphArc& arc = graph.arcs[static_cast<size_t>(a)];
+    if (arc.tail == arc.head) continue;
+    const int32_t u = vertex[static_cast<size_t>(arc.tail)];
+    const int32_t v = vertex[static_cast<size_t>(arc.head)];
+    if (u < 0 || v < 0) continue;  // another component (cut elsewhere)
+    add(u, v, x[a]);
+  }
+  if (super_source) {
+    source_arcs->clear();
+    for (int32_t v = 0; v < num_vertices; ++v) {
+      source_arcs->push_back(add(num_vertices, v, 0.0));
+    }
+  }
+  return g;
+}
+
+// The vertices reachable from `source` in the residual graph of a maximum
+// flow (the source side of the minimal minimum cut), as graph nodes.
+void ResidualSourceSide(const FlowGraph& g, int32_t source,
+                        const std::vector<int32_t>& node_of_vertex,
+                        std::vector<int32_t>* nodes) {
+  const auto residual = boost::get(boost::edge_residual_capacity, g);
+  std::vector<uint8_t> seen(boost::num_vertices(g), 0);
+  std::vector<int32_t> stack(1, source);
+  seen[static_cast<size_t>(source)] = 1;
+  nodes->clear();
+  while (!stack.empty()) {
+    const int32_t u = stack.back();
+    stack.pop_back();
+    if (u < static_cast<int32_t>(node_of_vertex.size())) {
+      nodes->push_back(node_of_vertex[static_cast<size_t>(u)]);
+    }
+    for (auto [e, end] = boost::out_edges(u, g); e != end; ++e) {
+      if (residual[*e] <= 1e-9) continue;
+      const int32_t v = static_cast<int32_t>(boost::target(*e, g));
+      if (seen[static_cast<size_t>(v)]) continue;
+      seen[static_cast<size_t>(v)] = 1;
+      stack.push_back(v);
+    }
+  }
+  std::sort(nodes->begin(), nodes->end());
+}
 
 }  // namespace
 
@@ -67,6 +131,13 @@ bool ConnectivitySeparatorOptions::IsValid(std::string* error) const {
   if (greedy_set_size < 0) {
     return fail("greedy_set_size = " + std::to_string(greedy_set_size) +
                 " must be >= 0");
+  }
+  if (max_row_flow_cuts_per_round < 0) {
+    return fail("max_row_flow_cuts_per_round = " +
+                std::to_string(max_row_flow_cuts_per_round) + " must be >= 0");
+  }
+  if (threads < 0) {
+    return fail("threads = " + std::to_string(threads) + " must be >= 0");
   }
   if (max_flow_runs_per_round < 0) {
     return fail("max_flow_runs_per_round = " +
@@ -388,9 +459,9 @@ void ConnectivitySeparator::SeparateFractional(std::span<const double> x,
       return;
     }
   }
-  if (home < 0 || options_.max_flow_runs_per_round == 0) return;
+  if (home < 0) return;
 
-  // Max-flow from each support node to the depot on capacities x.
+  // The depot's support component as a flow network.
   std::vector<int32_t> vertex(static_cast<size_t>(n), -1);
   std::vector<int32_t> node_of_vertex;
   for (int32_t i = 0; i < n; ++i) {
@@ -400,24 +471,22 @@ void ConnectivitySeparator::SeparateFractional(std::span<const double> x,
       node_of_vertex.push_back(i);
     }
   }
-  FlowGraph g(node_of_vertex.size());
-  auto capacity = boost::get(boost::edge_capacity, g);
-  auto residual = boost::get(boost::edge_residual_capacity, g);
-  auto reverse = boost::get(boost::edge_reverse, g);
-  for (int32_t a = 0; a < graph_.num_arcs(); ++a) {
-    if (x[a] <= options_.support_tolerance) continue;
-    const GraphArc& arc = graph_.arcs[static_cast<size_t>(a)];
-    if (arc.tail == arc.head) continue;
-    const int32_t u = vertex[static_cast<size_t>(arc.tail)];
-    const int32_t v = vertex[static_cast<size_t>(arc.head)];
-    if (u < 0 || v < 0) continue;  // another component (cut above)
-    const auto e = boost::add_edge(u, v, g).first;
-    const auto r = boost::add_edge(v, u, g).first;
-    capacity[e] = x[a];
-    capacity[r] = 0.0;
-    reverse[e] = r;
-    reverse[r] = e;
+  if (options_.max_flow_runs_per_round > 0) {
+    NodeFlowCuts(x, vertex, node_of_vertex, cuts, first);
   }
+  if (options_.row_flow_cuts && options_.max_row_flow_cuts_per_round > 0) {
+    RowFlowCuts(x, vertex, node_of_vertex, &tried, cuts);
+  }
+}
+
+void ConnectivitySeparator::NodeFlowCuts(
+    std::span<const double> x, const std::vector<int32_t>& vertex,
+    const std::vector<int32_t>& node_of_vertex, std::vector<LpRow>* cuts,
+    size_t first) {
+  const int32_t n = graph_.num_nodes();
+  FlowGraph g = BuildFlowGraph(graph_, x, options_.support_tolerance, vertex,
+                               static_cast<int32_t>(node_of_vertex.size()),
+                               false, nullptr);
   // Candidate sources by decreasing usage weight.
   std::vector<double> weight(static_cast<size_t>(n), 0.0);
   for (int32_t a = 0; a < graph_.num_arcs(); ++a) {
@@ -438,9 +507,10 @@ void ConnectivitySeparator::SeparateFractional(std::span<const double> x,
     return weight[static_cast<size_t>(p)] > weight[static_cast<size_t>(q)];
   });
   std::vector<uint8_t> done(static_cast<size_t>(n), 0);
+  std::vector<uint8_t> in_set(static_cast<size_t>(n), 0);
+  std::vector<int32_t> side;
   int32_t runs = 0;
   const int32_t sink = vertex[static_cast<size_t>(graph_.depot)];
-  std::vector<int32_t> stack;
   for (const int32_t i : order) {
     if (done[static_cast<size_t>(i)]) continue;
     if (runs >= options_.max_flow_runs_per_round) break;
@@ -452,30 +522,115 @@ void ConnectivitySeparator::SeparateFractional(std::span<const double> x,
         flow >= weight[static_cast<size_t>(i)]) {
       continue;
     }
-    // S = vertices reachable from the source in the residual graph.
-    std::fill(in_set.begin(), in_set.end(), 0);
-    in_set[static_cast<size_t>(i)] = 1;
-    stack.assign(1, source);
-    while (!stack.empty()) {
-      const int32_t u = stack.back();
-      stack.pop_back();
-      for (auto [e, end] = boost::out_edges(u, g); e != end; ++e) {
-        if (residual[*e] <= 1e-9) continue;
-        const int32_t v = static_cast<int32_t>(boost::target(*e, g));
-        const int32_t node = node_of_vertex[static_cast<size_t>(v)];
-        if (in_set[static_cast<size_t>(node)]) continue;
-        in_set[static_cast<size_t>(node)] = 1;
-        stack.push_back(v);
-      }
+    ResidualSourceSide(g, source, node_of_vertex, &side);
+    if (std::binary_search(side.begin(), side.end(), graph_.depot)) {
+      continue;  // round-off
     }
-    if (in_set[static_cast<size_t>(graph_.depot)]) continue;  // round-off
-    if (CutsForSet(x, in_set, cuts) > 0) {
-      for (int32_t k = 0; k < n; ++k) {
-        if (in_set[static_cast<size_t>(k)]) done[static_cast<size_t>(k)] = 1;
-      }
+    for (const int32_t k : side) in_set[static_cast<size_t>(k)] = 1;
+    const int32_t added = CutsForSet(x, in_set, cuts);
+    for (const int32_t k : side) {
+      in_set[static_cast<size_t>(k)] = 0;
+      if (added > 0) done[static_cast<size_t>(k)] = 1;
     }
     if (cuts->size() - first >=
         static_cast<size_t>(options_.max_cuts_per_round)) {
+      break;
+    }
+  }
+}
+
+void ConnectivitySeparator::RowFlowCuts(
+    std::span<const double> x, const std::vector<int32_t>& vertex,
+    const std::vector<int32_t>& node_of_vertex,
+    std::set<std::vector<int32_t>>* tried, std::vector<LpRow>* cuts) {
+  const int32_t n = graph_.num_nodes();
+  const double tol = options_.violation_tolerance;
+  const int32_t num_vertices = static_cast<int32_t>(node_of_vertex.size());
+  const int32_t sink = vertex[static_cast<size_t>(graph_.depot)];
+  // Rows with support in the depot's component, in row order.
+  std::vector<int32_t> rows;
+  for (size_t r = 0; r < mip_.coverage_rows.size(); ++r) {
+    for (const int32_t a : mip_.coverage_rows[r]) {
+      const GraphArc& arc = graph_.arcs[static_cast<size_t>(a)];
+      if (x[a] > options_.support_tolerance &&
+          vertex[static_cast<size_t>(arc.tail)] >= 0) {
+        rows.push_back(static_cast<int32_t>(r));
+        break;
+      }
+    }
+  }
+  if (rows.empty()) return;
+  // Two minimum cuts per row (arc ends: tails, then heads); set k of row
+  // rows[i] in sets[2 i + k] (empty when not violated). Each row's cuts
+  // depend on the row and x alone, so the threads' chunks give the same
+  // sets as one thread.
+  std::vector<std::vector<int32_t>> sets(2 * rows.size());
+  const int threads = std::min<int>(ResolveThreadCount(options_.threads),
+                                    static_cast<int>(rows.size()));
+  std::vector<int64_t> flows_of_chunk(static_cast<size_t>(threads), 0);
+  ParallelFor(threads, threads, [&](int chunk) {
+    std::vector<FlowTraits::edge_descriptor> source_arcs;
+    FlowGraph g = BuildFlowGraph(graph_, x, options_.support_tolerance, vertex,
+                                 num_vertices, true, &source_arcs);
+    auto capacity = boost::get(boost::edge_capacity, g);
+    const size_t begin =
+        rows.size() * static_cast<size_t>(chunk) / static_cast<size_t>(threads);
+    const size_t end = rows.size() * static_cast<size_t>(chunk + 1) /
+                       static_cast<size_t>(threads);
+    std::vector<int32_t> used;
+    for (size_t i = begin; i < end; ++i) {
+      const std::vector<int32_t>& row =
+          mip_.coverage_rows[static_cast<size_t>(rows[i])];
+      for (int end_kind = 0; end_kind < 2; ++end_kind) {
+        // Cost x_a for an arc of the row whose chosen end is outside S:
+        // on the super-source's arcs; ends at the depot or outside the
+        // component are always outside S.
+        double fixed = 0.0;
+        used.clear();
+        for (const int32_t a : row) {
+          if (x[a] <= options_.support_tolerance) continue;
+          const GraphArc& arc = graph_.arcs[static_cast<size_t>(a)];
+          const int32_t node = end_kind == 0 ? arc.tail : arc.head;
+          const int32_t v = vertex[static_cast<size_t>(node)];
+          if (node == graph_.depot || v < 0) {
+            fixed += x[a];
+            continue;
+          }
+          if (capacity[source_arcs[static_cast<size_t>(v)]] == 0.0) {
+            used.push_back(v);
+          }
+          capacity[source_arcs[static_cast<size_t>(v)]] += x[a];
+        }
+        if (fixed < 1.0 - tol && !used.empty()) {
+          ++flows_of_chunk[static_cast<size_t>(chunk)];
+          const double flow =
+              boost::push_relabel_max_flow(g, num_vertices, sink);
+          if (fixed + flow < 1.0 - tol) {
+            std::vector<int32_t>& side = sets[2 * i + end_kind];
+            ResidualSourceSide(g, num_vertices, node_of_vertex, &side);
+            if (std::binary_search(side.begin(), side.end(), graph_.depot)) {
+              side.clear();  // round-off
+            }
+          }
+        }
+        for (const int32_t v : used) {
+          capacity[source_arcs[static_cast<size_t>(v)]] = 0.0;
+        }
+      }
+    }
+  });
+  for (const int64_t f : flows_of_chunk) stats_.row_flow_runs += f;
+  // The sets' cuts in row order.
+  std::vector<uint8_t> in_set(static_cast<size_t>(n), 0);
+  const size_t first = cuts->size();
+  for (const std::vector<int32_t>& side : sets) {
+    if (side.empty() || tried->count(side) > 0) continue;
+    for (const int32_t k : side) in_set[static_cast<size_t>(k)] = 1;
+    stats_.row_flow_cuts += CutsForSet(x, in_set, cuts);
+    for (const int32_t k : side) in_set[static_cast<size_t>(k)] = 0;
+    tried->insert(side);
+    if (cuts->size() - first >=
+        static_cast<size_t>(options_.max_row_flow_cuts_per_round)) {
       break;
     }
   }

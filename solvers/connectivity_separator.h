@@ -26,13 +26,26 @@
 // Fractional points (SeparateFractional): first the components of the
 // support {x_a > support_tolerance} and of {x_a > 0.3} and {x_a > 0.7}
 // (candidate sets S without q0); then small sets grown greedily from every
-// support node (greedy_set_size); then for the support nodes i != q0 in order of decreasing
-// w_i = max_{tail(a) = i} y_a, a max-flow from i to q0 (Boost.Graph
-// push-relabel, capacities x_a); when it is below w_i by more than the
-// violation tolerance, S = the nodes reachable from i in the residual
-// graph gives the most violated usage cut over the arcs with tail in S and
-// the most violated group-cutset cuts. Nodes already inside a set found in
-// this round are skipped; at most max_cuts_per_round cuts per call.
+// support node (greedy_set_size); then for the support nodes i != q0 in order
+// of decreasing w_i = max_{tail(a) = i} y_a, a max-flow from i to q0
+// (Boost.Graph push-relabel, capacities x_a); when it is below w_i by more than
+// the violation tolerance, S = the nodes reachable from i in the residual graph
+// gives the most violated usage cut over the arcs with tail in S and the most
+// violated group-cutset cuts. Nodes already inside a set found in this round
+// are skipped; at most max_cuts_per_round cuts per call. Last, when switched
+// on, the row flows (row_flow_cuts): for every coverage row R with support in
+// the depot's component, one max-flow from a super-source joined to the
+// tails of R's support arcs (capacity x_a) to q0, and one joined to their
+// heads. Its minimum cut S minimises x(delta+(S)) + x(R arcs whose tail
+// (head) is not in S) over the sets inside the component: a relaxation of
+// the group-cutset cut of R (an arc with an end in S touches S), so the
+// group-cutset cut of that S is violated at least as much; separation of
+// this relaxation is exact (tested against enumeration), the group-cutset
+// separation itself is not (a row's "touches S" is not a cut function).
+// (One end of each arc stands for the arc; a node-based max-flow alone
+// misses sets whose row is covered from several places.) The rows' flows run on
+// `threads` threads; the sets are used in row order, so the cuts do not depend
+// on the thread count.
 #pragma once
 
 #include <cstdint>
@@ -63,6 +76,20 @@ struct ConnectivitySeparatorOptions {
   int32_t greedy_set_size = 8;
   // Max-flow runs per fractional round (0 = components only). >= 0.
   int32_t max_flow_runs_per_round = 1000000;
+  // Row flows: for every coverage row R with support in the depot's
+  // component, the minimum over S of x(delta+(S)) + x(R arcs whose tail is
+  // outside S) by one max-flow from a super-source joined to the tails of
+  // R's arcs (capacity x_a) to the depot, and the same with the heads. Both
+  // are relaxations of the group-cutset cut for R (an arc whose tail or head
+  // is in S touches S), so a set they find violates it at least as much.
+  // Off by default: on the ship stern (seed 1, 60 s) the root's bound
+  // trajectory is the same with and without them (after the first rounds
+  // they find no violated set the others miss), and rural postman rpp 7
+  // lost its 4.4 s proof in 60 s (BENCHMARKS.md "Row flows").
+  bool row_flow_cuts = false;
+  int32_t max_row_flow_cuts_per_round = 200;  // >= 0
+  // Threads for the row flows (0 = all cores); the cuts do not depend on it.
+  int32_t threads = 1;
 
   bool IsValid(std::string* error) const;
 };
@@ -71,6 +98,8 @@ struct ConnectivitySeparatorStats {
   int64_t integral_calls = 0;
   int64_t fractional_calls = 0;
   int64_t max_flow_runs = 0;
+  int64_t row_flow_runs = 0;
+  int64_t row_flow_cuts = 0;  // cuts from the row flows' sets
   int64_t usage_cuts = 0;
   int64_t group_cuts = 0;
 };
@@ -110,6 +139,19 @@ class ConnectivitySeparator final : public CutSeparator {
   // nodes without such arcs.
   int32_t SupportComponents(std::span<const double> x, double threshold,
                             std::vector<int32_t>* component) const;
+
+  // Max-flow from each support node to the depot (vertex: graph node ->
+  // flow vertex of the depot's support component, or -1).
+  void NodeFlowCuts(std::span<const double> x,
+                    const std::vector<int32_t>& vertex,
+                    const std::vector<int32_t>& node_of_vertex,
+                    std::vector<LpRow>* cuts, size_t first);
+  // The row flows (options.row_flow_cuts).
+  void RowFlowCuts(std::span<const double> x,
+                   const std::vector<int32_t>& vertex,
+                   const std::vector<int32_t>& node_of_vertex,
+                   std::set<std::vector<int32_t>>* tried,
+                   std::vector<LpRow>* cuts);
 
   void GrowSets(std::span<const double> x, int32_t home,
                 const std::vector<int32_t>& component,

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <limits>
 #include <optional>
 #include <sstream>
@@ -12,6 +13,7 @@
 
 #include "core/check.h"
 #include "core/errors.h"
+#include "core/parallel_for.h"
 #include "solvers/postman_mip.h"
 #include "solvers/postman_model.h"
 
@@ -147,19 +149,33 @@ class ExactCallbacks : public BranchAndCutCallbacks {
   }
   // Fractional points: the branch-and-cut runs it as a CutSeparator.
   ConnectivitySeparator* separator() { return &separator_; }
+  // A restricted run started at one heuristic call is used
+  // calls_between_runs calls later, when the next one may start (or by
+  // TakeLastRun after the search): with threads >= 2 it runs in the
+  // background meanwhile, with one thread at once. Either way the search
+  // sees its walk at the same point, so the thread count changes the time
+  // it takes and not the answers (limits by wall time aside).
   bool Heuristic(std::span<const double> x,
                  std::vector<double>* solution) override {
     const std::span<const double> arc_x =
         x.subspan(0, static_cast<size_t>(mip_.num_arcs));
     std::optional<Walk> found;
+    // Runs may start every calls_between_runs calls: the previous one is
+    // collected first.
+    if (calls_ - launch_call_ >=
+        options_.restricted_search.calls_between_runs) {
+      found = CollectRun();
+    }
     const PostmanHeuristicResult r =
         RoundToCoveringWalk(reduced_, arc_x, options_.heuristic);
     if (r.status == PostmanHeuristicStatus::kFound &&
-        LeavesDepot(reduced_, r.walk)) {
+        LeavesDepot(reduced_, r.walk) &&
+        (!found || r.walk.cost < found->cost)) {
       found = r.walk;
     }
     const RestrictedSearchOptions& rs = options_.restricted_search;
-    if (runs_ < max_runs_ && calls_++ % rs.calls_between_runs == 0) {
+    const int64_t call = calls_++;
+    if (runs_ < max_runs_ && call % rs.calls_between_runs == 0) {
       std::vector<uint8_t> keep(arc_x.size(), 0);
       for (size_t a = 0; a < arc_x.size(); ++a) {
         keep[a] = arc_x[a] > rs.support_tolerance ? 1 : 0;
@@ -179,13 +195,8 @@ class ExactCallbacks : public BranchAndCutCallbacks {
         last_keep_ = keep;
         restricted_.search.time_limit_seconds = std::min(
             options_.restricted_search.time_limit_seconds, remaining);
-        const auto run_start = Clock::now();
-        std::optional<Walk> w = SolveRestricted(reduced_, keep, restricted_);
-        restricted_seconds_ += SecondsSince(run_start);
-        if (w && LeavesDepot(reduced_, *w) &&
-            (!found || w->cost < found->cost)) {
-          found = std::move(w);
-        }
+        launch_call_ = call;
+        StartRun(std::move(keep));
       }
     }
     if (!found) return false;
@@ -193,6 +204,15 @@ class ExactCallbacks : public BranchAndCutCallbacks {
     *solution = SolutionOfArcUse(mip_, UseOfWalk(reduced_, *found));
     return true;
   }
+  // After the search: the walk of the run still waiting to be used (waits
+  // for a background run), when it is better than every walk seen.
+  std::optional<Walk> TakeLastRun() {
+    std::optional<Walk> w = CollectRun();
+    if (w && !best_.arcs.empty() && w->cost >= best_.cost) w.reset();
+    return w;
+  }
+  double restricted_seconds() const { return restricted_seconds_; }
+  int64_t restricted_runs() const { return runs_; }
   const ConnectivitySeparatorStats& stats() const {
     return separator_.connectivity_stats();
   }
@@ -210,6 +230,50 @@ class ExactCallbacks : public BranchAndCutCallbacks {
   double restricted_seconds_ = 0.0;  // spent in restricted runs
   int64_t calls_ = 0;
   std::vector<uint8_t> last_keep_;
+
+  struct RestrictedRun {
+    std::optional<Walk> walk;  // reduced arc ids, leaving the depot
+    double seconds = 0.0;
+  };
+  static RestrictedRun Run(const CoverageGraph& graph,
+                           const std::vector<uint8_t>& keep,
+                           const PostmanSolverOptions& options) {
+    const auto run_start = Clock::now();
+    RestrictedRun run;
+    run.walk = SolveRestricted(graph, keep, options);
+    if (run.walk && !LeavesDepot(graph, *run.walk)) run.walk.reset();
+    run.seconds = SecondsSince(run_start);
+    return run;
+  }
+  void StartRun(std::vector<uint8_t> keep) {
+    CW_CHECK(!pending_.valid(), "restricted search: a run is still pending");
+    if (ResolveThreadCount(options_.restricted_search.threads) >= 2) {
+      // The run's own separators stay on one thread: the search has the
+      // other core.
+      PostmanSolverOptions run_options = restricted_;
+      run_options.cgl.threads = 1;
+      run_options.connectivity.threads = 1;
+      pending_ = std::async(std::launch::async,
+                            [graph = &reduced_, keep = std::move(keep),
+                             run_options = std::move(run_options)] {
+                              return Run(*graph, keep, run_options);
+                            });
+    } else {
+      std::promise<RestrictedRun> done;
+      done.set_value(Run(reduced_, keep, restricted_));
+      pending_ = done.get_future();
+    }
+  }
+  std::optional<Walk> CollectRun() {
+    if (!pending_.valid()) return std::nullopt;
+    RestrictedRun run = pending_.get();
+    restricted_seconds_ += run.seconds;
+    return std::move(run.walk);
+  }
+  // The run started at heuristic call launch_call_ (valid() until
+  // collected).
+  std::future<RestrictedRun> pending_;
+  int64_t launch_call_ = 0;
 };
 
 // The separators of both models besides connectivity. Cgl runs first in a
@@ -354,8 +418,9 @@ std::string PostmanSolution::FullReport() const {
   }
   if (mode == PostmanMode::kExact) {
     out << "  separation: " << separation.max_flow_runs << " max-flows, "
-        << separation.usage_cuts << " usage cuts, " << separation.group_cuts
-        << " group-cutset cuts\n";
+        << separation.row_flow_runs << " row flows ("
+        << separation.row_flow_cuts << " cuts), " << separation.usage_cuts
+        << " usage cuts, " << separation.group_cuts << " group-cutset cuts\n";
   }
   std::string search_report = search.FullReport();
   out << search_report;
@@ -495,7 +560,21 @@ PostmanSolution SolveExactPostman(const CoverageGraph& graph,
   const auto search_start = Clock::now();
   s.search = RunSearch(layout.problem, &callbacks, list, options, search,
                        have_incumbent ? &incumbent : nullptr);
+  if (std::optional<Walk> late = callbacks.TakeLastRun();
+      late && s.search.status != BranchAndCutStatus::kInfeasible &&
+      (!s.search.has_solution || late->cost < s.search.objective - 1e-9)) {
+    // The last restricted run's walk came after the search's last heuristic
+    // call.
+    s.search.solution =
+        SolutionOfArcUse(layout, UseOfWalk(prepared.reduced, *late));
+    s.search.objective = late->cost;
+    s.search.has_solution = true;
+    s.search.gap = std::max(0.0, late->cost - s.search.bound) /
+                   std::max(1e-12, std::abs(late->cost));
+  }
   s.search_seconds = SecondsSince(search_start);
+  s.restricted_runs = callbacks.restricted_runs();
+  s.restricted_seconds = callbacks.restricted_seconds();
   if (separators.cgl) s.cgl = separators.cgl->cgl_stats();
   s.ip1_stage_seconds = approximate == &approx_storage ? ip1_stage_seconds : 0.0;
   s.separation = callbacks.stats();

@@ -132,6 +132,10 @@ struct PostmanSolution {
   PostmanPresolveResult presolve;
   BranchAndCutResult search;
   ConnectivitySeparatorStats separation;  // exact mode
+  // Exact mode: restricted-search runs and their seconds (in the
+  // background with restricted_search.threads >= 2).
+  int64_t restricted_runs = 0;
+  double restricted_seconds = 0.0;
   CglSeparatorStats cgl;                  // when cgl_cuts
   double presolve_seconds = 0.0;
   double seconds = 0.0;  // whole solve, including the approximate

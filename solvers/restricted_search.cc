@@ -21,6 +21,8 @@ bool RestrictedSearchOptions::IsValid(std::string* error) const {
   } else if (!(max_time_fraction > 0.0 && max_time_fraction <= 1.0)) {
     out << "restricted_search.max_time_fraction must be in (0, 1], got "
         << max_time_fraction;
+  } else if (threads < 0) {
+    out << "restricted_search.threads must be >= 0, got " << threads;
   } else if (!(support_tolerance >= 0.0 && support_tolerance < 1.0)) {
     out << "restricted_search.support_tolerance must be in [0, 1), got "
         << support_tolerance;

@@ -34,6 +34,11 @@ struct RestrictedSearchOptions {
   double max_time_fraction = 1.0;
   // x_a above this keeps arc a (in [0, 1)).
   double support_tolerance = 1e-6;
+  // >= 2 (or 0 on a machine with 2+ cores): each run goes on in the
+  // background while the search continues; its walk is used at the next
+  // heuristic call, as with one thread, so answers do not depend on it.
+  // >= 0.
+  int32_t threads = 1;
 
   bool IsValid(std::string* error) const;
 };

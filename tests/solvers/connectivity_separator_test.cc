@@ -411,6 +411,7 @@ TEST(ConnectivitySeparatorFractional, NoGreedySetsAndNoMaxFlowFindNothingHere) {
   ConnectivitySeparatorOptions options;
   options.max_flow_runs_per_round = 0;
   options.greedy_set_size = 0;
+  options.row_flow_cuts = false;
   ConnectivitySeparator separator(b->reduced, b->mip, options);
   std::vector<LpRow> cuts;
   separator.SeparateFractional(BridgePoint(*b), &cuts);
@@ -556,6 +557,168 @@ TEST(ConnectivitySeparatorRandom, CutsNeverCutOffTheOptimalWalk) {
   // Not vacuous: cuts were found, some by max-flow.
   EXPECT_GT(total_cuts, 50);
   EXPECT_GT(total_max_flow, 0);
+}
+
+// The largest violation of the row flows' relaxations over every set S of
+// the depot's support component without the depot, by enumeration:
+// 1 - x(delta+(S)) - x(arcs of R with support whose tail (or head) is not in
+// S), over the rows R with a support arc whose tail is in the component.
+double BruteForceRowFlowViolation(const Built& b, std::span<const double> x,
+                                  double support_tolerance) {
+  const CoverageGraph& g = b.reduced;
+  const int32_t n = g.num_nodes();
+  // The depot's weak component of the support.
+  std::vector<int32_t> comp(static_cast<size_t>(n));
+  for (int32_t i = 0; i < n; ++i) comp[static_cast<size_t>(i)] = i;
+  auto root = [&](int32_t i) {
+    while (comp[static_cast<size_t>(i)] != i) i = comp[static_cast<size_t>(i)];
+    return i;
+  };
+  for (int32_t a = 0; a < g.num_arcs(); ++a) {
+    if (x[a] <= support_tolerance) continue;
+    const GraphArc& arc = g.arcs[static_cast<size_t>(a)];
+    comp[static_cast<size_t>(root(arc.tail))] = root(arc.head);
+  }
+  std::vector<int32_t> members;
+  for (int32_t i = 0; i < n; ++i) {
+    if (i != g.depot && root(i) == root(g.depot)) members.push_back(i);
+  }
+  EXPECT_LE(members.size(), 16u);
+  double best = 0.0;
+  std::vector<uint8_t> in(static_cast<size_t>(n));
+  for (uint32_t mask = 1; mask < (1u << members.size()); ++mask) {
+    std::fill(in.begin(), in.end(), 0);
+    for (size_t k = 0; k < members.size(); ++k) {
+      if (mask & (1u << k)) in[static_cast<size_t>(members[k])] = 1;
+    }
+    double out = 0.0;
+    for (int32_t a = 0; a < g.num_arcs(); ++a) {
+      const GraphArc& arc = g.arcs[static_cast<size_t>(a)];
+      if (x[a] > support_tolerance && in[static_cast<size_t>(arc.tail)] &&
+          !in[static_cast<size_t>(arc.head)]) {
+        out += x[a];
+      }
+    }
+    for (const std::vector<int32_t>& row : b.mip.coverage_rows) {
+      bool in_component = false;
+      double tails_out = 0.0, heads_out = 0.0;
+      for (const int32_t a : row) {
+        if (x[a] <= support_tolerance) continue;
+        const GraphArc& arc = g.arcs[static_cast<size_t>(a)];
+        in_component |= arc.tail == g.depot || root(arc.tail) == root(g.depot);
+        if (!in[static_cast<size_t>(arc.tail)]) tails_out += x[a];
+        if (!in[static_cast<size_t>(arc.head)]) heads_out += x[a];
+      }
+      if (!in_component) continue;
+      best = std::max(best, 1.0 - out - std::min(tails_out, heads_out));
+    }
+  }
+  return best;
+}
+
+// Random fractional points of the small instances (x >= 0, 0 <= y <= 1,
+// coverage rows satisfied): scaled IP (1) optima with noise and zeros.
+std::vector<std::vector<double>> NoisyPoints(const Built& b, uint64_t seed,
+                                             int count) {
+  const CbcReferenceResult ip1 = SolvePostmanIpWithCbc(b.graph);
+  EXPECT_EQ(ip1.status, CbcReferenceStatus::kOptimal) << ip1.message;
+  const std::vector<double> relaxed =
+      SolutionOfArcUse(b.mip, ReducedUse(b, ArcUse(b.graph, ip1)));
+  PortableRandom rng(seed);
+  std::vector<std::vector<double>> points;
+  for (int trial = 0; trial < count; ++trial) {
+    const double scale = 0.2 + 0.6 * rng.Uniform();
+    std::vector<double> point(relaxed.size());
+    for (size_t j = 0; j < point.size(); ++j) {
+      double v = scale * relaxed[j];
+      if (rng.Bernoulli(0.4)) v += 0.4 * rng.Uniform();
+      if (rng.Bernoulli(0.1)) v = 0.0;
+      point[j] =
+          static_cast<int32_t>(j) < b.mip.num_arcs ? v : std::min(v, 1.0);
+    }
+    // Coverage rows hold, as at every LP point the separator is given
+    // (otherwise the empty set is the "violated" one).
+    for (const std::vector<int32_t>& row : b.mip.coverage_rows) {
+      double sum = 0.0;
+      for (const int32_t a : row) sum += point[static_cast<size_t>(a)];
+      if (sum < 1.0) {
+        point[static_cast<size_t>(row[static_cast<size_t>(
+            rng.Int(0, static_cast<int64_t>(row.size()) - 1))])] += 1.0 - sum;
+      }
+    }
+    points.push_back(std::move(point));
+  }
+  return points;
+}
+
+TEST(ConnectivitySeparatorRandom,
+     RowFlowsFindTheMostViolatedSetOfTheirRelaxation) {
+  // Separation exactness of the row flows against enumeration of every S:
+  // the best group-cutset cut returned is violated at least as much as the
+  // best relaxation value (the cut of the same S counts arcs touching S,
+  // a superset of those with their tail or head in S).
+  int checked = 0, found_only_by_rows = 0;
+  for (const uint64_t seed : kSeeds) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    auto b = Build(test::RandomPostmanInstance(seed, SmallInstances()));
+    if (b->presolve.status != PostmanPresolveStatus::kReduced) continue;
+    double optimum_cost = 0;
+    const std::vector<double> optimum = CbcOptimum(*b, &optimum_cost);
+    for (const std::vector<double>& point : NoisyPoints(*b, seed, 20)) {
+      ConnectivitySeparatorOptions options;
+      options.usage_cuts = false;
+      options.greedy_set_size = 0;
+      options.max_flow_runs_per_round = 0;
+      options.row_flow_cuts = true;
+      ConnectivitySeparator with_rows(b->reduced, b->mip, options);
+      options.row_flow_cuts = false;
+      ConnectivitySeparator without_rows(b->reduced, b->mip, options);
+      std::vector<LpRow> cuts, cuts_without;
+      with_rows.SeparateFractional(point, &cuts);
+      without_rows.SeparateFractional(point, &cuts_without);
+      ExpectCutsSeparateAndAreValid(cuts, point, {optimum});
+      const double expected =
+          BruteForceRowFlowViolation(*b, point, options.support_tolerance);
+      if (expected <= options.violation_tolerance) continue;
+      ++checked;
+      double best = 0.0, best_without = 0.0;
+      for (const LpRow& cut : cuts)
+        best = std::max(best, Violation(cut, point));
+      for (const LpRow& cut : cuts_without) {
+        best_without = std::max(best_without, Violation(cut, point));
+      }
+      EXPECT_GE(best, expected - 1e-9);
+      if (best_without < expected - 1e-6) ++found_only_by_rows;
+      if (::testing::Test::HasFailure()) return;
+    }
+  }
+  // Not vacuous: violated points were checked, and on some of them the
+  // components alone miss the most violated set.
+  EXPECT_GT(checked, 20);
+  EXPECT_GT(found_only_by_rows, 0);
+}
+
+TEST(ConnectivitySeparatorRandom, RowFlowCutsDoNotDependOnTheThreadCount) {
+  int64_t total = 0;
+  for (const uint64_t seed : kSeeds) {
+    auto b = Build(test::RandomPostmanInstance(seed, SmallInstances()));
+    if (b->presolve.status != PostmanPresolveStatus::kReduced) continue;
+    for (const std::vector<double>& point : NoisyPoints(*b, seed + 50, 5)) {
+      std::vector<std::string> texts[2];
+      for (int t = 0; t < 2; ++t) {
+        ConnectivitySeparatorOptions options;
+        options.row_flow_cuts = true;
+        options.threads = t == 0 ? 1 : 3;
+        ConnectivitySeparator separator(b->reduced, b->mip, options);
+        std::vector<LpRow> cuts;
+        separator.SeparateFractional(point, &cuts);
+        for (const LpRow& cut : cuts) texts[t].push_back(RowText(cut));
+      }
+      EXPECT_EQ(texts[0], texts[1]) << "seed " << seed;
+      total += static_cast<int64_t>(texts[0].size());
+    }
+  }
+  EXPECT_GT(total, 0);
 }
 
 TEST(ConnectivitySeparatorRandom, ConvexCombinationsOfConnectedWalksGetNoCuts) {
@@ -722,6 +885,9 @@ TEST(ConnectivitySeparatorOptions, EachInvalidFieldIsRejectedByName) {
   add("violation_tolerance", [](auto& o) { o.violation_tolerance = 0; });
   add("violation_tolerance", [](auto& o) { o.violation_tolerance = 0.2; });
   add("greedy_set_size", [](auto& o) { o.greedy_set_size = -1; });
+  add("max_row_flow_cuts_per_round",
+      [](auto& o) { o.max_row_flow_cuts_per_round = -1; });
+  add("threads", [](auto& o) { o.threads = -1; });
   add("max_flow_runs_per_round",
       [](auto& o) { o.max_flow_runs_per_round = -1; });
   auto b = Build(TwoIslands());

@@ -13,6 +13,7 @@
 
 #include "core/coverage_graph.h"
 #include "solvers/cbc_reference.h"
+#include "solvers/instance_generators.h"
 #include "solvers/postman_solver.h"
 #include "solvers/walk.h"
 #include "tests/solvers/postman_catalogue.h"
@@ -152,6 +153,45 @@ TEST(RestrictedSearch, ExactModeProvesTheSameOptimaWithTheSearchOnAndOff) {
     ++compared;
   }
   EXPECT_EQ(compared, 20);
+}
+
+TEST(RestrictedSearch, BackgroundRunsGiveTheSameSearchAsOneThread) {
+  // With threads >= 2 each run goes on beside the search and its walk is
+  // used at the same heuristic call as with one thread: same walk, bound
+  // and search counters (node limits only, no time limit reached).
+  int64_t runs = 0;
+  for (const uint64_t seed : {1, 4, 2}) {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    GeometricInstanceOptions instance;
+    instance.num_nodes = 30;
+    instance.num_targets = 60;
+    instance.neighbours = 6;
+    instance.size_x = instance.size_y = 25.0;
+    instance.size_z = 5.0;
+    const CoverageGraph g =
+        RandomGeometricCoverageInstance(seed, instance).graph;
+    PostmanSolution results[2];
+    for (int t = 0; t < 2; ++t) {
+      PostmanSolverOptions options;
+      options.search.node_limit = 20;
+      options.cgl_cuts = false;  // (faster; the runs are what is tested)
+      options.search.time_limit_seconds = 600.0;
+      options.restricted_search.threads = t == 0 ? 1 : 2;
+      results[t] = SolveExactPostman(g, options);
+    }
+    const PostmanSolution& one = results[0];
+    const PostmanSolution& two = results[1];
+    ASSERT_TRUE(one.has_walk()) << one.FullReport();
+    EXPECT_EQ(one.walk.arcs, two.walk.arcs);
+    EXPECT_EQ(one.cost, two.cost);
+    EXPECT_EQ(one.bound, two.bound);
+    EXPECT_EQ(one.search.nodes, two.search.nodes);
+    EXPECT_EQ(one.search.lp_iterations, two.search.lp_iterations);
+    EXPECT_EQ(one.search.heuristic_solutions, two.search.heuristic_solutions);
+    EXPECT_EQ(one.restricted_runs, two.restricted_runs);
+    runs += one.restricted_runs;
+  }
+  EXPECT_GT(runs, 3);  // not vacuous: the runs happened
 }
 
 TEST(RestrictedSearchOptions, NamesTheFieldOfAnInvalidValue) {
