@@ -4,6 +4,7 @@ add_library(coverwalk_core
   coverage_graph.cc
   cspace_sampler.cc
   inspection_problem.cc
+  interrupt.cc
   mesh_cleaning.cc
   mesh_loader.cc
   mesh_topology.cc

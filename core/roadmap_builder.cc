@@ -19,6 +19,7 @@
 #include "core/check.h"
 #include "core/cspace_sampler.h"
 #include "core/errors.h"
+#include "core/interrupt.h"
 #include "core/parallel_for.h"
 
 namespace coverwalk {
@@ -113,6 +114,7 @@ const char* RoadmapStatusName(RoadmapResult::Status status) {
     case RoadmapResult::Status::kUnobservable: return "unobservable nodes";
     case RoadmapResult::Status::kSampleLimit: return "sample limit";
     case RoadmapResult::Status::kTimeLimit: return "time limit";
+    case RoadmapResult::Status::kInterrupted: return "interrupted";
   }
   return "unknown";
 }
@@ -207,6 +209,10 @@ class Growth {
       }
       if (unobserved_ == 0) {
         Finish(RoadmapResult::Status::kComplete);
+        break;
+      }
+      if (StopRequested()) {
+        Finish(RoadmapResult::Status::kInterrupted);
         break;
       }
       const int32_t targets = result_.graph.num_targets;
@@ -538,6 +544,8 @@ class Growth {
       u.reason = it != failure_.end() ? it->second
                  : status == RoadmapResult::Status::kTimeLimit
                      ? "not reached before the time limit"
+                 : status == RoadmapResult::Status::kInterrupted
+                     ? "not reached before the run was interrupted"
                      : "not reached before the sample limit";
       graph.unobservable.push_back(std::move(u));
     }

@@ -94,6 +94,7 @@ struct RoadmapResult {
     kUnobservable,       // all budgets ran, some nodes reported unobservable
     kSampleLimit,        // max_samples reached with nodes left
     kTimeLimit,          // time_limit reached with nodes left
+    kInterrupted,        // a stop request (core/interrupt.h) with nodes left
   };
   Status status = Status::kComplete;
   std::string message;

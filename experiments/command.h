@@ -18,6 +18,10 @@
 //      given; the reports are written all the same (results.csv gives each
 //      cell's status). Distinct from 1 so that a script or a dependent
 //      cluster job can tell "some cells need a rerun" from a crash.
+//   5  interrupted: SIGINT or SIGTERM stopped `plan`, `solve` or `sweep`
+//      at a safe point; what was found is written (summary.json "status":
+//      "interrupted", the best walks with their bounds and gaps). A second
+//      signal ends the process at once, dying of that signal.
 #pragma once
 
 #include <functional>
@@ -30,6 +34,7 @@ enum ExitCode : int {
   kExitBadInput = 2,
   kExitVerificationFailed = 3,
   kExitSweepIncomplete = 4,
+  kExitInterrupted = 5,
 };
 
 // Runs the chosen verb and returns its exit code. Throws InputError for bad

@@ -20,6 +20,7 @@
 #include "core/errors.h"
 #include "core/geometry.h"
 #include "core/inspection_problem.h"
+#include "core/interrupt.h"
 #include "core/roadmap_builder.h"
 #include "experiments/build_graph_command.h"
 #include "experiments/config_reader.h"
@@ -224,6 +225,10 @@ void PrintMode(std::ostream& out, const ModeRun& run) {
 
 int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   const auto start = Clock::now();
+  // SIGINT / SIGTERM: each stage stops at its next safe point, the stages
+  // after it are skipped, and what was found is written with status
+  // "interrupted" (exit 5); a second signal ends the process at once.
+  const InterruptHandler interrupt_handler;
   if (args.mode != "both" && args.mode != "exact" && args.mode != "approx") {
     throw InputError("--mode: '" + args.mode +
                      "' is not a mode (accepted: both, exact, approx)");
@@ -305,12 +310,12 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   std::optional<ModeRun> approx;
   std::optional<ModeRun> exact;
   PostmanSolution approx_solution;
-  if (want_approx) {
+  if (want_approx && !StopRequested()) {
     approx_solution = SolveApproximatePostman(graph, config.solver);
     err << "plan: " << approx_solution.BriefReport() << "\n" << std::flush;
     approx = ModeRun{approx_solution, std::nullopt};
   }
-  if (want_exact) {
+  if (want_exact && !StopRequested()) {
     // --mode exact: the exact solve runs its own capped IP (1) stage within
     // its time limit.
     const PostmanSolution* incumbent =
@@ -375,6 +380,9 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   const double approx_cost = cost_of(approx);
   const double exact_cost = cost_of(exact);
   const double total_seconds = SecondsSince(start);
+  // A stop request at any stage (the verification and the files are written
+  // all the same; the figures are skipped).
+  const bool interrupted = StopRequested();
   // The summary listing `files` (the last key).
   auto summary_json = [&](const std::vector<std::string>& files) {
     JsonWriter j;
@@ -383,6 +391,8 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
     j.Field("version", int64_t{1});
     j.Field("name", name);
     j.Field("config", args.input);
+    j.Field("status", interrupted ? "interrupted" : "complete");
+    if (interrupted) j.Field("stopped_by", StopSignalName(StopSignal()));
     j.Key("seed").Integer(static_cast<int64_t>(config.seed));
     j.Key("overrides");
     j.BeginArray();
@@ -448,8 +458,10 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
 
   // The figures read the summary from its draft: summary.json, whose
   // presence means "finished", comes after them.
-  std::string figures_line = "figures skipped: --no-figures";
-  if (args.figures) {
+  std::string figures_line = interrupted
+                                 ? "figures skipped: interrupted"
+                                 : "figures skipped: --no-figures";
+  if (args.figures && !interrupted) {
     folder.Write(ResultFolder::kSummaryDraft,
                  summary_json(folder.SummaryFiles()));
     for (const std::string& f : PlanFigureFiles()) folder.Record(f);
@@ -471,8 +483,13 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
     Row(out, "Exact saving vs approximate",
         Num(100.0 * (1.0 - exact_cost / approx_cost), 3) + "%");
   }
-  out << "results in " << dir << "\n" << figures_line << "\n" << std::flush;
-  return kExitOk;
+  out << "results in " << dir << "\n" << figures_line << "\n";
+  if (interrupted) {
+    out << "interrupted by " << StopSignalName(StopSignal())
+        << ": the results are what was found so far\n";
+  }
+  out << std::flush;
+  return interrupted ? kExitInterrupted : kExitOk;
 }
 
 void RegisterPlanCommand(CLI::App& app, CommandAction* action) {

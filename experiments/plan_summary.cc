@@ -544,6 +544,11 @@ PlanSummary ParsePlanSummary(std::string_view text,
   s.path = source_name;
   s.name = r.RequiredString("name");
   s.config = r.OptionalString("config");
+  s.status = r.OptionalString("status");
+  if (s.status.empty()) s.status = "complete";  // files before the key
+  if (s.status != "complete" && s.status != "interrupted") {
+    r.Fail("status", "expected \"complete\" or \"interrupted\"");
+  }
   if (const std::optional<double> seed = r.OptionalNumber("seed")) {
     if (*seed < 0 || *seed != std::floor(*seed) ||
         *seed > 9.007199254740992e15) {

@@ -90,6 +90,9 @@ struct PlanSummary {
   std::string path;  // the summary.json that was read
   std::string name;  // config stem: "sphere", "ship_stern", ...
   std::string config;
+  // "complete", or "interrupted" (a stop request ended the run early; a
+  // resumed sweep runs such a cell again). Files without it: "complete".
+  std::string status = "complete";
   std::optional<int64_t> seed;
   std::vector<std::string> overrides;  // "key=value"
 

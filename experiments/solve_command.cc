@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "core/errors.h"
+#include "core/interrupt.h"
 #include "experiments/experiment_config.h"
 #include "experiments/result_files.h"
 #include "solvers/coverage_instance.h"
@@ -182,6 +183,9 @@ int RunSolve(const SolveArgs& args, std::ostream& out) {
 
   const CoverageGraph graph = LoadGraphOrInstance(args.input);
   EnsureDirectory(args.out);
+  // SIGINT / SIGTERM: the searches stop at their next safe point and what
+  // they found is written (exit 5); a second signal ends the process.
+  const InterruptHandler interrupt_handler;
 
   std::vector<PostmanSolution> solutions;
   const bool want_approx = args.mode != "exact";
@@ -195,7 +199,7 @@ int RunSolve(const SolveArgs& args, std::ostream& out) {
     out << ModeLine(approx) << "\n";
     solutions.push_back(approx);
   }
-  if (want_exact) {
+  if (want_exact && !StopRequested()) {
     PostmanSolution exact =
         SolveExactPostman(graph, options, want_approx ? &approx : nullptr);
     out << ModeLine(exact) << "\n";
@@ -213,6 +217,9 @@ int RunSolve(const SolveArgs& args, std::ostream& out) {
   json.Field("format", "coverwalk-solve-summary");
   json.Field("version", int64_t{1});
   json.Field("input", args.input);
+  const bool interrupted = StopRequested();
+  json.Field("status", interrupted ? "interrupted" : "complete");
+  if (interrupted) json.Field("stopped_by", StopSignalName(StopSignal()));
   json.Key("graph").BeginObject();
   json.Field("nodes", graph.num_nodes());
   json.Field("arcs", graph.num_arcs());
@@ -232,8 +239,12 @@ int RunSolve(const SolveArgs& args, std::ostream& out) {
   json.EndObject();
   WriteFileAtomically(args.out + "/summary.json", json.Finish());
   out << "results written to " << args.out << "/summary.json\n";
+  if (interrupted) {
+    out << "interrupted by " << StopSignalName(StopSignal())
+        << ": the results are the best found so far\n";
+  }
   out.flush();
-  return kExitOk;
+  return interrupted ? kExitInterrupted : kExitOk;
 }
 
 void RegisterSolveCommand(CLI::App& app, CommandAction* action) {

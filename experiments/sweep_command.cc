@@ -28,6 +28,7 @@
 #include <thread>
 
 #include "core/errors.h"
+#include "core/interrupt.h"
 #include "experiments/config_reader.h"
 #include "experiments/experiment_config.h"
 #include "experiments/plan_summary.h"
@@ -233,8 +234,11 @@ void RecordOrCheckSweep(const std::string& out, const SweepSpec& spec,
 
 // ------------------------------------------------------------------ running
 
+// RunCell's answer for a cell that a stop request interrupted (exit 5).
+constexpr const char* kCellInterrupted = "interrupted";
+
 struct CellOutcome {
-  enum class Status { kOk, kFailed, kMissing };
+  enum class Status { kOk, kFailed, kMissing, kInterrupted };
   Status status = Status::kMissing;
   std::string error;  // one line, for results.csv
   std::optional<PlanSummary> summary;
@@ -248,6 +252,8 @@ const char* StatusName(CellOutcome::Status s) {
       return "failed";
     case CellOutcome::Status::kMissing:
       return "missing";
+    case CellOutcome::Status::kInterrupted:
+      return "interrupted";
   }
   return "?";
 }
@@ -260,7 +266,9 @@ CellOutcome InspectCell(const std::string& dir) {
   if (fs::exists(summary)) {
     try {
       o.summary = ReadPlanSummary(summary);
-      o.status = CellOutcome::Status::kOk;
+      o.status = o.summary->status == "interrupted"
+                     ? CellOutcome::Status::kInterrupted
+                     : CellOutcome::Status::kOk;
     } catch (const InputError& e) {
       o.status = CellOutcome::Status::kFailed;
       o.error = e.what();
@@ -302,8 +310,14 @@ void ForwardSignalToCells(int sig) {
     const pid_t group = groups[i].load();
     if (group > 0) kill(-group, sig);
   }
-  // Blocked while the handler runs: delivered, with the default action, on
-  // return.
+  // The first SIGINT or SIGTERM: the cells stop at their next safe point
+  // and write what they found (exit 5), the sweep starts no more cells and
+  // writes its reports. Otherwise (a second one, SIGHUP): blocked while the
+  // handler runs, delivered with the default action on return.
+  if ((sig == SIGINT || sig == SIGTERM) && !StopRequested()) {
+    RequestStop(sig);
+    return;
+  }
   signal(sig, SIG_DFL);
   raise(sig);
 }
@@ -472,6 +486,9 @@ std::string RunCell(const std::string& binary, const SweepSpec& spec,
   const int status = RunCellProcess(argv_text, log, group);
   std::string what;
   if (WIFEXITED(status)) {
+    if (WEXITSTATUS(status) == kExitInterrupted) {
+      return kCellInterrupted;  // its summary says so; no error.txt
+    }
     if (WEXITSTATUS(status) != 0) {
       what = "exit code " + std::to_string(WEXITSTATUS(status));
     } else if (!fs::exists(fs::path(dir) / "summary.json")) {
@@ -631,7 +648,13 @@ std::vector<CellOutcome> WriteReports(const std::string& out,
 }
 
 bool CellDone(const std::string& dir) {
-  return fs::exists(fs::path(dir) / "summary.json");
+  const fs::path summary = fs::path(dir) / "summary.json";
+  if (!fs::exists(summary)) return false;
+  try {
+    return ReadPlanSummary(summary.string()).status != "interrupted";
+  } catch (const InputError&) {
+    return true;  // done, and reported failed by InspectCell
+  }
 }
 
 // --merge DIR...: copies into OUT/cells/ every cell that is not done there
@@ -920,11 +943,12 @@ int WriteReportsAndCount(const std::string& dir, const SweepSpec& spec,
                          const std::vector<SweepCell>& cells,
                          std::ostream& out) {
   const std::vector<CellOutcome> outcomes = WriteReports(dir, spec, cells);
-  size_t counts[3] = {0, 0, 0};
+  size_t counts[4] = {0, 0, 0, 0};
   for (const CellOutcome& o : outcomes) ++counts[static_cast<int>(o.status)];
   out << "sweep: " << cells.size() << " cells: " << counts[0] << " ok, "
-      << counts[1] << " failed, " << counts[2] << " missing; "
-      << (fs::path(dir) / "results.csv").string() << "\n";
+      << counts[1] << " failed, " << counts[2] << " missing";
+  if (counts[3] > 0) out << ", " << counts[3] << " interrupted";
+  out << "; " << (fs::path(dir) / "results.csv").string() << "\n";
   return counts[0] == cells.size() ? kExitOk : kExitSweepIncomplete;
 }
 
@@ -982,9 +1006,7 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
 
   std::vector<const SweepCell*> todo;
   for (const SweepCell* c : selected) {
-    if (!fs::exists(fs::path(CellDir(args.out, *c)) / "summary.json")) {
-      todo.push_back(c);
-    }
+    if (!CellDone(CellDir(args.out, *c))) todo.push_back(c);
   }
   if (!args.quiet) {
     err << "sweep: " << cells.size() << " cells";
@@ -1000,6 +1022,7 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
   std::atomic<size_t> next{0};
   std::atomic<size_t> finished{0};
   std::atomic<size_t> failed{0};
+  std::atomic<size_t> interrupted{0};
   std::mutex mutex;  // err, first_exception
   std::exception_ptr first_exception;
   // Cells in parallel share the cores (plan's results do not depend on its
@@ -1013,7 +1036,7 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
       std::min<size_t>(static_cast<size_t>(args.jobs), todo.size());
   CellGroups groups(threads);
   auto worker = [&](size_t t) {
-    while (true) {
+    while (!StopRequested()) {
       const size_t k = next++;
       if (k >= todo.size()) return;
       const SweepCell& c = *todo[k];
@@ -1031,7 +1054,11 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
       const double seconds = std::chrono::duration<double>(
                                  std::chrono::steady_clock::now() - start)
                                  .count();
-      if (!what.empty()) ++failed;
+      if (what == kCellInterrupted) {
+        ++interrupted;
+      } else if (!what.empty()) {
+        ++failed;
+      }
       const size_t n = ++finished;
       if (!args.quiet) {
         std::lock_guard<std::mutex> lock(mutex);
@@ -1039,9 +1066,11 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
         std::snprintf(time, sizeof time, "%.2f s", seconds);
         err << "[" << n << "/" << todo.size() << "] cell " << c.id << " ("
             << CellOverrides(c) << "): "
-            << (what.empty() ? std::string("ok")
-                             : "FAILED, " + what + ", see " +
-                                   CellDir(args.out, c) + "/error.txt")
+            << (what.empty()               ? std::string("ok")
+                : what == kCellInterrupted ? what
+                                           : "FAILED, " + what + ", see " +
+                                                 CellDir(args.out, c) +
+                                                 "/error.txt")
             << ", " << time << std::endl;
       }
     }
@@ -1060,6 +1089,12 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
         << args.sweep_file << " --out " << args.out << " --merge\n";
   } else {
     (void)WriteReportsAndCount(args.out, spec, cells, out);
+  }
+  if (StopRequested()) {
+    out << "sweep: interrupted by " << StopSignalName(StopSignal()) << ": "
+        << finished - interrupted << " of " << todo.size()
+        << " cells finished; run the same command again to run the rest\n";
+    return kExitInterrupted;
   }
   return failed > 0 ? kExitSweepIncomplete : kExitOk;
 }

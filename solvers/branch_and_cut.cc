@@ -12,6 +12,7 @@
 
 #include "core/check.h"
 #include "core/errors.h"
+#include "core/interrupt.h"
 #include "solvers/branching.h"
 #include "solvers/cut_pool.h"
 #include "solvers/node_queue.h"
@@ -159,6 +160,8 @@ const char* BranchAndCutStatusName(BranchAndCutStatus status) {
       return "infeasible";
     case BranchAndCutStatus::kLpFailures:
       return "LP failures";
+    case BranchAndCutStatus::kInterrupted:
+      return "interrupted";
   }
   return "unknown";
 }
@@ -654,13 +657,16 @@ void BranchAndCut::Impl::Log(bool force, const char* event) {
                static_cast<long long>(result_.lp_solves), t);
 }
 
+// A stop request counts as the end of the time (and is told apart below).
 bool BranchAndCut::Impl::OutOfTime() const {
-  return SecondsSince(start_) >= options_.time_limit_seconds;
+  return StopRequested() ||
+         SecondsSince(start_) >= options_.time_limit_seconds;
 }
 
 bool BranchAndCut::Impl::LimitReached() {
   if (time_up_ || OutOfTime()) {
-    result_.status = BranchAndCutStatus::kTimeLimit;
+    result_.status = StopRequested() ? BranchAndCutStatus::kInterrupted
+                                     : BranchAndCutStatus::kTimeLimit;
     return true;
   }
   if (result_.nodes >= options_.node_limit) {

@@ -193,6 +193,7 @@ enum class BranchAndCutStatus {
   kNodeLimit,
   kInfeasible,  // proven: no solution
   kLpFailures,  // search ended but some nodes could not be bounded
+  kInterrupted,  // a stop request (core/interrupt.h): best solution so far
 };
 const char* BranchAndCutStatusName(BranchAndCutStatus status);
 

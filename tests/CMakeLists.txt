@@ -27,6 +27,7 @@ coverwalk_add_test(observe_arc_reference_test core/observe_arc_reference_test.cc
 coverwalk_add_test(coverage_graph_test core/coverage_graph_test.cc)
 coverwalk_add_test(view_search_test core/view_search_test.cc)
 coverwalk_add_test(roadmap_builder_test core/roadmap_builder_test.cc)
+coverwalk_add_test(interrupt_test core/interrupt_test.cc)
 
 # solvers
 coverwalk_add_test(lp_backend_test solvers/lp_backend_test.cc)

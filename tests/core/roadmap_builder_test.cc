@@ -10,6 +10,7 @@
 
 #include "core/errors.h"
 #include "core/inspection_problem.h"
+#include "core/interrupt.h"
 #include "core/procedural_structures.h"
 
 namespace coverwalk {
@@ -112,6 +113,20 @@ std::string Bytes(const CoverageGraph& g, const std::string& name) {
   return bytes.str();
 }
 
+TEST(RoadmapBuilder, StopRequestEndsTheBuildWithWhatItHas) {
+  const auto p = Problem(OnePart(MakeUvSphere(UvSphereOptions())), 0.0);
+  RequestStop();
+  const RoadmapResult r =
+      RoadmapBuilder(Quiet(1), p->sonar(), p->validator()).Build(Above(*p));
+  ClearStopRequest();
+  EXPECT_EQ(r.status, RoadmapResult::Status::kInterrupted) << r.FullReport();
+  EXPECT_STREQ(RoadmapStatusName(r.status), "interrupted");
+  EXPECT_EQ(r.graph.num_nodes(), 1);  // the start, before the first batch
+  ASSERT_EQ(static_cast<int32_t>(r.graph.unobservable.size()),
+            r.graph.num_targets);
+  EXPECT_EQ(r.graph.unobservable.front().reason,
+            "not reached before the run was interrupted");
+}
 TEST(RoadmapBuilder, OneAndTwoThreadsGiveByteIdenticalGraphs) {
   const auto p = Problem(OnePart(MakeUvSphere(UvSphereOptions())), 0.0);
   for (uint64_t seed : {1u, 7u}) {

@@ -4,14 +4,20 @@
 // summary's keys and verdicts, the walk files, the exports, determinism, and
 // that bad input exits 2 without leaving a summary.json.
 #include <gtest/gtest.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "tests/experiments/cli_support.h"
@@ -705,6 +711,148 @@ TEST(PlanCliFolder, ARunKilledWhileDrawingHasNoSummaryAndTheNextCleansUp) {
   ASSERT_EQ(rerun.exit_code, 0) << Describe(rerun);
   EXPECT_FALSE(fs::exists(dir / "figures"));
   EXPECT_EQ(SummaryFiles(ReadAll(dir / "summary.json")), FilesUnder(dir));
+}
+
+// ------------------------------------------------- interrupts and SIGKILL
+
+// Starts `coverwalk <args>` with stdout and stderr to files; returns its pid.
+pid_t StartCoverwalk(const std::vector<std::string>& args,
+                     const fs::path& out, const fs::path& err) {
+  const pid_t pid = fork();
+  if (pid == 0) {
+    const int o = ::open(out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = ::open(err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    dup2(o, 1);
+    dup2(e, 2);
+    std::vector<std::string> text = {COVERWALK_BINARY};
+    text.insert(text.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (std::string& a : text) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(COVERWALK_BINARY, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits up to `seconds` for `pid`; true and its status when it ended.
+bool WaitFor(pid_t pid, double seconds, int* status) {
+  const auto end = std::chrono::steady_clock::now() +
+                   std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (waitpid(pid, status, WNOHANG) == pid) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return false;
+}
+
+TEST(PlanInterrupt, SigintInTheExactSearchWritesAVerifiedWalkAndExits5) {
+  // The ship stern's exact search runs for the whole 120 s limit: SIGINT
+  // once it has started must end it at the next safe point.
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "stopped";
+  const pid_t pid = StartCoverwalk(
+      {"plan", std::string(COVERWALK_SOURCE_DIR) + "/configs/ship_stern.yaml",
+       "--out", dir.string(),
+       "--mode", "exact", "--no-figures", "--set", "solver.time_limit=120"},
+      tmp.path() / "out.txt", tmp.path() / "err.txt");
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(120);
+  int status = 0;
+  bool ended = false;
+  while (!Contains(ReadAll(tmp.path() / "err.txt"), "[exact] heuristic") &&
+         std::chrono::steady_clock::now() < deadline) {
+    if ((ended = waitpid(pid, &status, WNOHANG) == pid)) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  ASSERT_FALSE(ended) << "plan ended before its exact search:\n"
+                      << ReadAll(tmp.path() / "err.txt");
+  kill(pid, SIGINT);
+  const auto signalled = std::chrono::steady_clock::now();
+  ended = WaitFor(pid, 60.0, &status);
+  if (!ended) kill(pid, SIGKILL);
+  ASSERT_TRUE(ended) << "plan did not stop within 60 s of SIGINT";
+  const double seconds = std::chrono::duration<double>(
+                             std::chrono::steady_clock::now() - signalled)
+                             .count();
+  const std::string out = ReadAll(tmp.path() / "out.txt");
+  const std::string err = ReadAll(tmp.path() / "err.txt");
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 5)
+      << "status " << status << "\n" << out << err;
+  // Stopped at a safe point well before the limit, with the line that says
+  // how to stop at once.
+  EXPECT_LT(seconds, 30.0);
+  EXPECT_TRUE(Contains(err, "SIGINT: stopping at the next safe point")) << err;
+  EXPECT_TRUE(Contains(out, "interrupted by SIGINT")) << out;
+  EXPECT_TRUE(Contains(out, "figures skipped: interrupted")) << out;
+  const std::string summary = ReadAll(dir / "summary.json");
+  EXPECT_EQ(JsonField(summary, "status"), "\"interrupted\"");
+  EXPECT_EQ(JsonField(summary, "stopped_by"), "\"SIGINT\"");
+  EXPECT_EQ(JsonField(summary, "exact.status"), "\"feasible\"");
+  EXPECT_EQ(JsonField(summary, "exact.search.status"), "\"interrupted\"");
+  EXPECT_EQ(SummaryFiles(summary), FilesUnder(dir));
+  // The walk it kept is a verified covering walk with a bound below it.
+  const RunResult verify = Coverwalk("verify " + ShellQuote(dir.string()));
+  EXPECT_EQ(verify.exit_code, 0) << Describe(verify);
+  const double cost = std::stod(JsonField(summary, "exact.cost"));
+  const double bound = std::stod(JsonField(summary, "exact.bound"));
+  EXPECT_LT(bound, cost);
+}
+
+TEST(PlanInterrupt, SigkillAtRandomPointsLeavesNoFolderThatLooksComplete) {
+  // Eight runs of the cubes plan (figures included) killed at seeded random
+  // times over a whole run's duration: each folder either has summary.json
+  // and every file it lists, or no summary.json.
+  TempDir tmp;
+  const auto t0 = std::chrono::steady_clock::now();
+  const RunResult whole = Coverwalk("plan " + SourcePath("configs/cubes.yaml") +
+                                    " --out " +
+                                    ShellQuote((tmp.path() / "whole").string()) +
+                                    " --quiet");
+  ASSERT_EQ(whole.exit_code, 0) << Describe(whole);
+  const double full = std::chrono::duration<double>(
+                          std::chrono::steady_clock::now() - t0)
+                          .count();
+  std::mt19937_64 rng(20261218);
+  int complete = 0, unfinished = 0, killed_running = 0;
+  for (int run = 0; run < 8; ++run) {
+    const fs::path dir = tmp.path() / ("killed_" + std::to_string(run));
+    const double at =
+        std::uniform_real_distribution<double>(0.0, full)(rng);
+    const pid_t pid = StartCoverwalk(
+        {"plan", std::string(COVERWALK_SOURCE_DIR) + "/configs/cubes.yaml",
+         "--out", dir.string(), "--quiet"},
+        tmp.path() / "out.txt", tmp.path() / "err.txt");
+    int status = 0;
+    const bool ended = WaitFor(pid, at, &status);
+    if (!ended) {
+      kill(pid, SIGKILL);
+      waitpid(pid, &status, 0);
+    }
+    SCOPED_TRACE("run " + std::to_string(run) + " killed at " +
+                 std::to_string(at) + " s");
+    if (ended) {
+      EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0)
+          << "status " << status << ": " << ReadAll(tmp.path() / "err.txt");
+    } else {
+      killed_running += fs::exists(dir / "graph.cwg") ? 1 : 0;
+    }
+    if (fs::exists(dir / "summary.json")) {
+      ++complete;
+      const std::string summary = ReadAll(dir / "summary.json");
+      EXPECT_EQ(JsonField(summary, "status"), "\"complete\"");
+      for (const std::string& f : SummaryFiles(summary)) {
+        EXPECT_TRUE(fs::exists(dir / f)) << f << " listed but missing";
+        EXPECT_GT(fs::file_size(dir / f), 0u) << f;
+      }
+    } else {
+      ++unfinished;
+    }
+  }
+  // Not vacuous: some kills came before summary.json, some of them after
+  // the result files had started (graph.cwg is the first).
+  EXPECT_GT(unfinished, 0);
+  EXPECT_GT(killed_running, 0);
 }
 
 }  // namespace

@@ -995,8 +995,10 @@ TEST(SweepProcesses, SigtermOfTheSweepReachesEverythingItsCellsStarted) {
   kill(sweep, SIGTERM);  // the sweep alone, not its group
   int status = 0;
   waitpid(sweep, &status, 0);
-  EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGTERM)
-      << "the sweep should die of the signal, status " << status;
+  // The cells got the signal (these shell "plans" die of it); the sweep
+  // starts no more, writes its reports and says it was interrupted.
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 5)
+      << "the sweep should exit 5 (interrupted), status " << status;
   for (size_t i = 0; i < pids.size(); ++i) {
     ASSERT_NE(pids[i], 0) << "process " << i << " did not start within 20 s";
     ASSERT_TRUE(stats[i].has_value());

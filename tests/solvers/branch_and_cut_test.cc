@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "core/interrupt.h"
 #include "solvers/cbc_reference.h"
 #include "solvers/lp_backend.h"
 #include "solvers/lp_model.h"
@@ -731,6 +732,24 @@ TEST_P(SetIncumbentTest, FeasibleIncumbentIsKeptWhenNothingBetterIsFound) {
   EXPECT_TRUE(o.optimal()) << o.FullReport();
   EXPECT_EQ(o.solution, e.x);
   EXPECT_EQ(o.nodes, 1);
+}
+
+TEST_P(SetIncumbentTest, StopRequestEndsTheSearchWithItsIncumbent) {
+  const MipExample e = Knapsack();
+  const std::vector<double> second = {1, 1, 0, 0, 0};  // -23, not optimal
+  RequestStop();
+  const BranchAndCutResult r =
+      Solve(GetParam(), e.problem, {}, nullptr, &second);
+  ClearStopRequest();
+  EXPECT_EQ(r.status, BranchAndCutStatus::kInterrupted) << r.FullReport();
+  EXPECT_STREQ(BranchAndCutStatusName(r.status), "interrupted");
+  ASSERT_TRUE(r.has_solution);
+  EXPECT_EQ(r.solution, second);
+  EXPECT_LE(r.nodes, 1);
+  // Without the request the same search proves the optimum.
+  const BranchAndCutResult o =
+      Solve(GetParam(), e.problem, {}, nullptr, &second);
+  EXPECT_TRUE(o.optimal()) << o.FullReport();
 }
 
 TEST_P(SetIncumbentTest, BetterSolutionsReplaceTheIncumbent) {
