@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -711,6 +712,57 @@ TEST(PlanCliFolder, ARunKilledWhileDrawingHasNoSummaryAndTheNextCleansUp) {
   ASSERT_EQ(rerun.exit_code, 0) << Describe(rerun);
   EXPECT_FALSE(fs::exists(dir / "figures"));
   EXPECT_EQ(SummaryFiles(ReadAll(dir / "summary.json")), FilesUnder(dir));
+}
+
+// summary.json with every time replaced by T: the "seconds" object and
+// every number under a key that contains "seconds".
+std::string WithoutTimes(const std::string& json) {
+  std::string s = std::regex_replace(
+      json, std::regex(R"re("seconds": \{[^}]*\})re"), "\"seconds\": T");
+  return std::regex_replace(
+      s, std::regex(R"re("([a-z_0-9]*seconds[a-z_0-9]*)": -?[0-9.eE+-]+)re"),
+      "\"$1\": T");
+}
+
+// coverage.csv without its first column (seconds).
+std::string WithoutFirstColumn(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line, out;
+  while (std::getline(in, line)) out += line.substr(line.find(',')) + "\n";
+  return out;
+}
+
+TEST(PlanCli, OneAndTwoThreadsGiveTheSameFolderApartFromTimings) {
+  // The whole folder of a plan whose exact search branches (tubes seed 2:
+  // Cgl, connectivity and parity cuts, restricted-search runs in the
+  // background with two threads): every file byte-identical, summary.json
+  // and coverage.csv apart from their times.
+  TempDir tmp;
+  const fs::path a = tmp.path() / "one";
+  const fs::path b = tmp.path() / "two";
+  const RunResult run_a =
+      Plan(SourcePath("configs/tubes.yaml"), a, "--seed 2 --threads 1");
+  const RunResult run_b =
+      Plan(SourcePath("configs/tubes.yaml"), b, "--seed 2 --threads 2");
+  ASSERT_EQ(run_a.exit_code, 0) << Describe(run_a);
+  ASSERT_EQ(run_b.exit_code, 0) << Describe(run_b);
+  const std::vector<std::string> files = FilesUnder(a);
+  ASSERT_EQ(files, FilesUnder(b));
+  EXPECT_GE(files.size(), 14u);
+  for (const std::string& f : files) {
+    const std::string text_a = ReadAll(a / f);
+    const std::string text_b = ReadAll(b / f);
+    if (f == "summary.json") {
+      EXPECT_EQ(WithoutTimes(text_a), WithoutTimes(text_b));
+      EXPECT_NE(WithoutTimes(text_a), text_a);  // times were replaced
+    } else if (f == "coverage.csv") {
+      EXPECT_EQ(WithoutFirstColumn(text_a), WithoutFirstColumn(text_b));
+    } else {
+      EXPECT_EQ(text_a, text_b) << f;
+    }
+  }
+  EXPECT_EQ(JsonField(ReadAll(a / "summary.json"), "exact.status"),
+            "\"optimal\"");
 }
 
 // ------------------------------------------------- interrupts and SIGKILL
