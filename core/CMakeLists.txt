@@ -5,6 +5,7 @@ add_library(coverwalk_core
   cspace_sampler.cc
   inspection_problem.cc
   interrupt.cc
+  memory_budget.cc
   mesh_cleaning.cc
   mesh_loader.cc
   mesh_topology.cc

@@ -58,8 +58,27 @@
 
 #include "core/check.h"
 #include "core/errors.h"
+#include "core/memory_budget.h"
 
 namespace coverwalk {
+
+double CoverageGraph::MemoryBytes() const {
+  return static_cast<double>(nodes.size() * sizeof(Configuration) +
+                             arcs.size() * sizeof(GraphArc) +
+                             observation_offsets.size() * sizeof(int64_t) +
+                             observation_ids.size() * sizeof(int32_t));
+}
+
+void CheckCoverageGraphMemory(const std::string& context, double nodes,
+                              double arcs, double targets,
+                              double observations) {
+  CheckMemoryEstimate(context,
+                      {{"nodes", nodes, kMemoryPerGraphNode},
+                       {"arcs", arcs, kMemoryPerGraphArc},
+                       {"targets", targets, kMemoryPerTarget},
+                       {"observations", observations, kMemoryPerObservation}});
+}
+
 namespace {
 
 static_assert(std::numeric_limits<double>::is_iec559,
@@ -782,6 +801,27 @@ CoverageGraph LoadCoverageGraph(const std::string& path) {
                   &context);
   CoverageGraph graph;
 
+  // The array sizes are bounded by the file's bytes (SectionReader::Count);
+  // num_targets is a plain number whose arrays come later: all are checked
+  // against the memory before anything is allocated.
+  {
+    SectionReader peek = r;
+    const double nodes = static_cast<double>(peek.Count("nodes", kNodeBytes));
+    peek.Take(static_cast<size_t>(nodes) * kNodeBytes, "node");
+    const double arcs = static_cast<double>(peek.Count("arcs", kArcBytes));
+    peek.Take(static_cast<size_t>(arcs) * kArcBytes, "arc");
+    const double offsets =
+        static_cast<double>(peek.Count("observation offsets", sizeof(int64_t)));
+    peek.Take(static_cast<size_t>(offsets) * sizeof(int64_t),
+              "observation offsets");
+    const double ids =
+        static_cast<double>(peek.Count("observation ids", sizeof(int32_t)));
+    peek.Take(static_cast<size_t>(ids) * sizeof(int32_t), "observation ids");
+    peek.Value<int32_t>("depot");
+    const double targets =
+        static_cast<double>(peek.Value<int32_t>("num_targets"));
+    CheckCoverageGraphMemory(context, nodes, arcs, targets, ids);
+  }
   graph.nodes.resize(r.Count("nodes", kNodeBytes));
   for (Configuration& q : graph.nodes) {
     const unsigned char* b = r.Take(kNodeBytes, "node");

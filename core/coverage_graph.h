@@ -64,6 +64,20 @@ struct GraphArc {
   double yaw = 0.0;   // rad
 };
 
+// Bytes the pipeline holds per item of a coverage graph, for the memory
+// checks of the readers (core/memory_budget.h): the graph's own arrays plus
+// what the solvers build from them (adjacency lists, LP columns for x and y,
+// coverage rows and their presolve copies), rounded up.
+inline constexpr double kMemoryPerGraphNode = 128.0;
+inline constexpr double kMemoryPerGraphArc = 256.0;
+inline constexpr double kMemoryPerTarget = 64.0;
+inline constexpr double kMemoryPerObservation = 16.0;
+
+// Throws InputError (core/memory_budget.h) when a graph of these sizes
+// would not fit in the memory this process may use.
+void CheckCoverageGraphMemory(const std::string& context, double nodes,
+                              double arcs, double targets, double observations);
+
 // A structure node that no budgeted search could observe.
 struct UnobservableNode {
   int32_t node = -1;
@@ -110,6 +124,9 @@ class CoverageGraph {
   // with a sum <= kMaxTotalArcCost, a valid depot. The message names the
   // first broken invariant, the arc or node index and the offending value.
   void Validate(const std::string& context) const;
+  // Bytes of the graph's arrays (nodes, arcs, observation offsets and ids):
+  // the roadmap's memory, reported in plan's summary.
+  double MemoryBytes() const;
 
   // Sets `key` to `value`, replacing an existing entry in place.
   void SetMetadata(const std::string& key, const std::string& value);

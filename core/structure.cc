@@ -7,6 +7,7 @@
 
 #include "core/check.h"
 #include "core/errors.h"
+#include "core/memory_budget.h"
 
 namespace coverwalk {
 namespace {
@@ -391,6 +392,15 @@ Structure BuildStructure(const TriangleMesh& mesh,
   }
 
   // ---- Nodes. ----
+  {
+    std::ostringstream context;
+    context << "BuildStructure: spacing = " << spacing << " m";
+    // Per node: the node, the node index's float copy and id, the
+    // roadmap's and the verifier's per-target arrays.
+    CheckMemoryEstimate(context.str(),
+                        {{"structure nodes", static_cast<double>(node_count),
+                          kMemoryPerStructureNode}});
+  }
   Structure structure;
   structure.nodes.resize(static_cast<size_t>(node_count));
   for (int32_t v = 0; v < num_vertices; ++v) {

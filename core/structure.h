@@ -87,6 +87,12 @@ struct StructureOptions {
   bool IsValid(std::string* error) const;
 };
 
+// Bytes the pipeline holds per structure node (the node, its copy in the
+// node index, per-target arrays of the roadmap and the verifier), rounded
+// up: BuildStructure refuses a spacing whose nodes would not fit in memory
+// (core/memory_budget.h) before it allocates them.
+inline constexpr double kMemoryPerStructureNode = 160.0;
+
 struct StructureNode {
   Vec3 position;      // metres
   Vec3 normal;        // unit; area-weighted mean of the incident inspected

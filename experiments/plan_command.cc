@@ -410,6 +410,8 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
     j.Field("graph_nodes", graph.num_nodes());
     j.Field("graph_edges", graph.num_arcs() / 2);
     j.Field("arcs", graph.num_arcs());
+    j.Field("observations", static_cast<int64_t>(graph.observation_ids.size()));
+    j.Field("memory_bytes", graph.MemoryBytes());
     j.Field("seconds_to_95", NullIfNegative(roadmap.seconds_to_95));
     j.Field("seconds_to_100", NullIfNegative(roadmap.seconds_to_100));
     j.Field("seconds", roadmap.seconds);

@@ -276,6 +276,12 @@ CoverageGraph ParseCoverageInstance(std::istream &in,
                                   std::to_string(*num_nodes) + ")");
   }
 
+  // The declared counts, before anything is allocated for them (arc and
+  // observation lines are read one by one, but the nodes' array and the
+  // solvers' per-target arrays come from the header alone).
+  CheckCoverageGraphMemory(source_name, static_cast<double>(*num_nodes),
+                           static_cast<double>(num_arcs),
+                           static_cast<double>(*num_targets), 0.0);
   CoverageGraph graph;
   graph.num_targets = static_cast<int32_t>(*num_targets);
   graph.depot = static_cast<int32_t>(*depot);
