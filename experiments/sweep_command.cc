@@ -494,6 +494,12 @@ std::string RunCell(const std::string& binary, const SweepSpec& spec,
     } else if (!fs::exists(fs::path(dir) / "summary.json")) {
       what = "exit code 0 but no summary.json";
     }
+  } else if (WIFSIGNALED(status) &&
+             (WTERMSIG(status) == SIGINT || WTERMSIG(status) == SIGTERM) &&
+             StopRequested()) {
+    // The sweep's stop reached the cell before its plan could handle it
+    // (while it started): interrupted, like a cell that exited 5.
+    return kCellInterrupted;
   } else if (WIFSIGNALED(status)) {
     what = "killed by signal " + std::to_string(WTERMSIG(status));
   } else {

@@ -1132,5 +1132,45 @@ TEST(SweepWithPlan, ResumesAfterSigkillRunningEachCellOnceAndShardsMerge) {
   }
 }
 
+TEST(SweepWithPlan, SigintStopsTheCellsWritesTheReportsAndARerunFinishes) {
+  if (!BinaryHasPlan()) GTEST_SKIP() << "the binary has no plan verb yet";
+  TempDir dir;
+  const std::string file = WriteSweep(dir, "  planner.k: [5, 10, 15]\n");
+  const std::string out = dir.File("stopped");
+  const fs::path cells = fs::path(out) / "cells";
+  const pid_t pid =
+      StartInOwnGroup({"sweep", file, "--out", out, "--jobs", "1"});
+  // SIGINT to the sweep alone once the first cell's plan is at work (its
+  // first line in the cell's log).
+  const auto deadline =
+      std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!(fs::exists(cells / "000" / "log.txt") &&
+           Contains(ReadAll(cells / "000" / "log.txt"), "plan: cubes")) &&
+         std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  kill(pid, SIGINT);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 5)
+      << "the sweep should exit 5 (interrupted), status " << status;
+  // Its reports are written; the cell that was running is "interrupted",
+  // the others did not start.
+  const auto rows = ReadCsv(fs::path(out) / "results.csv");
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_EQ(rows[0].at("status"), "interrupted");
+  EXPECT_TRUE(
+      Contains(ReadAll(cells / "000" / "summary.json"), "\"interrupted\""));
+  EXPECT_EQ(rows[1].at("status"), "missing");
+  EXPECT_EQ(rows[2].at("status"), "missing");
+  EXPECT_FALSE(fs::exists(cells / "000" / "error.txt"));
+  // The same command again runs what is left, the interrupted cell too.
+  const RunResult rerun = Coverwalk("sweep " + ShellQuote(file) + " --out " +
+                                    ShellQuote(out) + " --quiet");
+  ASSERT_EQ(rerun.exit_code, 0) << Describe(rerun);
+  EXPECT_TRUE(Contains(rerun.out, "3 cells: 3 ok, 0 failed, 0 missing"))
+      << Describe(rerun);
+}
+
 }  // namespace
 }  // namespace coverwalk
