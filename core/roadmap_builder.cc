@@ -10,11 +10,16 @@
 #include <sstream>
 
 // nanoflann 1.4.3's dynamic index copies a tree whose root box it has not
-// filled yet: GCC 12 flags that (harmlessly) as maybe-uninitialized.
+// filled yet: GCC 12 flags that (harmlessly) as maybe-uninitialized. Clang
+// has no such warning (and -Werror rejects an unknown one).
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 #include <nanoflann.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 #include "core/check.h"
 #include "core/cspace_sampler.h"
