@@ -35,6 +35,24 @@ find_package(CLI11 REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(Threads REQUIRED)
 
+# libFuzzer harnesses (tests/fuzz/, CMakePresets.json preset `fuzz`): every
+# target of the project is compiled with coverage instrumentation for
+# libFuzzer plus AddressSanitizer and UndefinedBehaviorSanitizer (any UB
+# report aborts, so libFuzzer counts it as a crash); the harness executables
+# add -fsanitize=fuzzer at link time (tests/fuzz/CMakeLists.txt). The
+# dependencies are Debian's uninstrumented builds. Without this option the
+# harness sources are still compiled, into replay tests (tests/fuzz/).
+option(COVERWALK_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only)" OFF)
+if(COVERWALK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "COVERWALK_FUZZ=ON needs clang (libFuzzer); "
+                        "CMAKE_CXX_COMPILER is ${CMAKE_CXX_COMPILER_ID}: use the `fuzz` preset")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined
+                      -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # `cmake --install build [--prefix P]` (default prefix /usr/local) installs
 # P/bin/coverwalk and what it needs at run time, P/share/coverwalk/
 # (experiments/CMakeLists.txt).
@@ -48,4 +66,6 @@ if(COVERWALK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
   add_subdirectory(tests)
+elseif(COVERWALK_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -101,3 +101,7 @@ if(TARGET install_test)
     COVERWALK_BUILD_DIR="${PROJECT_BINARY_DIR}")
   add_dependencies(install_test coverwalk)
 endif()
+
+# The libFuzzer harnesses' sources, built here as replay tests of
+# tests/data/regressions/ and their seeds (tests/fuzz/CMakeLists.txt).
+add_subdirectory(fuzz)

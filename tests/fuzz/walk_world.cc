@@ -1,0 +1,43 @@
+#include "tests/fuzz/walk_world.h"
+
+#include <utility>
+#include <vector>
+
+#include "core/procedural_structures.h"
+#include "core/roadmap_builder.h"
+#include "tests/fuzz/fuzz_support.h"
+
+namespace coverwalk::fuzz {
+
+const WalkWorld& TheWalkWorld() {
+  static const WalkWorld* world = [] {
+    auto* w = new WalkWorld;
+    std::vector<ScenePart> parts(1);
+    parts[0].name = "sphere";
+    UvSphereOptions sphere;
+    sphere.radius = 3.0;
+    sphere.segments = 12;
+    sphere.rings = 8;
+    parts[0].mesh = MakeUvSphere(sphere);
+    StructureOptions structure;
+    structure.spacing = 0.0;
+    w->problem = std::make_unique<InspectionProblem>(
+        std::move(parts), structure, SonarOptions(), VehicleOptions());
+    RoadmapOptions options;
+    options.seed = 3;
+    options.threads = 1;
+    options.progress = false;
+    const Configuration q0{Vec3(0, 0, 6), -kPi / 2};
+    RoadmapResult r =
+        RoadmapBuilder(options, w->problem->sonar(), w->problem->validator())
+            .Build(q0);
+    if (r.status != RoadmapResult::Status::kComplete) {
+      Fail("the walk harness's roadmap is incomplete:\n" + r.FullReport());
+    }
+    w->graph = std::move(r.graph);
+    return w;
+  }();
+  return *world;
+}
+
+}  // namespace coverwalk::fuzz
