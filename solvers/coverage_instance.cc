@@ -24,6 +24,7 @@ namespace {
 constexpr std::string_view kMagic = "coverwalk-instance";
 constexpr int64_t kVersion = 1;
 constexpr int64_t kMaxCount = std::numeric_limits<int32_t>::max();
+constexpr int64_t kMaxNodesWithoutCoords = int64_t{1} << 20;
 
 // Reads non-blank lines with comments removed, split into tokens, and
 // remembers the 1-based number of the line they came from.
@@ -220,6 +221,7 @@ CoverageGraph ParseCoverageInstance(std::istream &in,
   std::optional<int64_t> num_targets;
   std::optional<int64_t> depot; // range-checked once N is known
   int64_t depot_line = 0;
+  int64_t nodes_line = 0;
   int64_t num_arcs = 0;
   while (true) {
     if (!reader.Next()) {
@@ -241,6 +243,7 @@ CoverageGraph ParseCoverageInstance(std::istream &in,
       if (num_nodes)
         reader.Fail("duplicated header key 'nodes'");
       num_nodes = reader.Integer(1, "node count", 0, kMaxCount);
+      nodes_line = reader.line_number();
       if (*num_nodes == 0) {
         reader.Fail("nodes 0: an instance needs at least one node (the "
                     "depot), expected nodes in [1, " +
@@ -392,6 +395,21 @@ CoverageGraph ParseCoverageInstance(std::istream &in,
                   "more lines than nodes?)");
     }
   } else {
+    // Without coords nothing in the file backs the node count: bound it
+    // before allocating (see kMaxNodesWithoutCoords in the header).
+    const int64_t limit = std::max(2 * num_arcs + 1, kMaxNodesWithoutCoords);
+    if (*num_nodes > limit) {
+      reader.FailAt(
+          nodes_line,
+          "nodes " + std::to_string(*num_nodes) +
+              ": without a coords section an instance declares at most "
+              "max(2M + 1, " +
+              std::to_string(kMaxNodesWithoutCoords) +
+              ") = " + std::to_string(limit) +
+              " nodes for its M = " + std::to_string(num_arcs) +
+              " arcs (more could only be isolated nodes); give a coords "
+              "section (one 'x y z' line per node) for more");
+    }
     graph.nodes.resize(static_cast<std::size_t>(*num_nodes));
   }
   graph.SetMetadata("coords", has_coords ? "given" : "absent");

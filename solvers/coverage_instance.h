@@ -20,7 +20,8 @@
 // only the optional coords section (the word "coords" alone on a line, then
 // exactly N lines of three numbers, line i giving node i) may follow.
 //
-// Values: N in [1, INT32_MAX] (an empty graph is an error); d in [0, N); K and
+// Values: N in [1, INT32_MAX] (an empty graph is an error), and without a
+// coords section also N <= max(2M + 1, 2^20) (below); d in [0, N); K and
 // M in [0, INT32_MAX]; tail and head in [0, N); cost a decimal number in
 // [0, kMaxArcCost = 1e12] (zero costs are allowed; NaN, inf and negative
 // costs are not) with all arc costs summing to at most
@@ -30,6 +31,13 @@
 // each in [0, K); coordinates finite. Integers are plain decimal ("+5",
 // "3.0" and "1e3" are not integers). A depot without arcs is not a parse
 // error: the solver reports it.
+//
+// Node count without coords: the nodes are then bare indices, and their
+// memory (32 bytes each) is paid for by nothing in the file ("nodes
+// 2147483647" in a 63-byte file would ask for 64 GiB). So N is bounded by
+// what the arcs can touch, 2M + 1 (the depot and both ends of every arc;
+// further nodes could only be isolated ones, which no walk visits), or by
+// 2^20 when that is larger. With coords every node has its line.
 //
 // Reading:
 //   - costs are taken from the file as they are, never recomputed from the

@@ -394,6 +394,49 @@ arcs 1
   EXPECT_EQ(graph.depot, 2);
 }
 
+// Found while writing the fuzz harness (tests/fuzz/; replayed from
+// tests/data/regressions/coverage_instance_fuzzer/): the count alone used to
+// size the node array, 64 GiB for this 63-byte file.
+TEST(CoverageInstance,
+     WithoutCoordsTheNodeCountIsBoundedBeforeAnythingIsAllocated) {
+  const std::string huge = R"(coverwalk-instance 1
+nodes 2147483647
+depot 0
+targets 0
+arcs 0
+)";
+  EXPECT_EQ(ParseError(huge),
+            "test.inst, line 2: nodes 2147483647: without a coords section "
+            "an instance declares at most max(2M + 1, 1048576) = 1048576 "
+            "nodes for its M = 0 arcs (more could only be isolated nodes); "
+            "give a coords section (one 'x y z' line per node) for more");
+  const auto without_coords = [](int64_t nodes, int64_t arcs) {
+    std::string text = "coverwalk-instance 1\nnodes " + std::to_string(nodes) +
+                       "\ndepot 0\ntargets 0\narcs " + std::to_string(arcs) +
+                       "\n";
+    for (int64_t a = 0; a < arcs; ++a)
+      text += "0 0 1 0\n";
+    return text;
+  };
+  // The bound is max(2M + 1, 2^20): reached exactly, it parses.
+  EXPECT_EQ(Parse(without_coords(1 << 20, 0)).num_nodes(), 1 << 20);
+  EXPECT_NE(ParseError(without_coords((1 << 20) + 1, 0)), "");
+  EXPECT_EQ(Parse(without_coords((1 << 20) + 7, 3 + (1 << 19))).num_nodes(),
+            (1 << 20) + 7);
+  // With coords every node has its line, so any count the lines back is read.
+  EXPECT_EQ(Parse(R"(coverwalk-instance 1
+nodes 2
+depot 0
+targets 0
+arcs 0
+coords
+0 0 0
+1 1 1
+)")
+                .num_nodes(),
+            2);
+}
+
 TEST(CoverageInstance, MissingFileIsAnErrorNamingIt) {
   try {
     ReadCoverageInstance("/nonexistent/dir/x.inst");
