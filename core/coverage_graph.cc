@@ -32,7 +32,8 @@
 // refused, naming both versions), the stored size against the real size
 // (truncation or trailing bytes), the checksum, every count against the
 // bytes that remain (before allocating anything for it), that nothing
-// follows the last section, and finally CoverageGraph::Validate. A change
+// follows the last section, num_targets against the target ids listed
+// (kMaxUnlistedTargets), and finally CoverageGraph::Validate. A change
 // of any single byte is always detected: each FNV-1a step is a bijection of
 // the running hash for a fixed input byte, and differs for different bytes.
 //
@@ -866,6 +867,18 @@ CoverageGraph LoadCoverageGraph(const std::string& path) {
                          " unexpected bytes after the last section (byte "
                          "offset " +
                          Num(r.position()) + ")");
+  }
+  const int64_t listed = static_cast<int64_t>(graph.observation_ids.size() +
+                                              graph.unobservable.size());
+  const int64_t max_targets = std::max(listed, kMaxUnlistedTargets);
+  if (graph.num_targets > max_targets) {
+    Invalid(context, "num_targets = " + Num(graph.num_targets) +
+                         " exceeds max(L, " + Num(kMaxUnlistedTargets) +
+                         ") = " + Num(max_targets) +
+                         " for the L = " + Num(listed) +
+                         " target ids the file lists (observation ids and "
+                         "unobservable nodes; core/coverage_graph.h, "
+                         "kMaxUnlistedTargets)");
   }
   graph.Validate(context);
   return graph;

@@ -57,6 +57,15 @@ namespace coverwalk {
 inline constexpr double kMaxArcCost = 1e12;
 inline constexpr double kMaxTotalArcCost = 1e15;
 
+// Files give num_targets as a bare number, and nothing else in them pays
+// for the per-target arrays `solve` allocates (tens of bytes per target): a
+// 70-byte instance with "targets 2147483647" made it ask for tens of GiB.
+// So readers (the cwg loader, the coverage-instance reader) accept at most
+// max(L, kMaxUnlistedTargets) targets, L the number of target ids the file
+// lists (the arcs' observation ids, plus a cwg's unobservable nodes): any
+// more could only be targets that no arc observes and no entry names.
+inline constexpr int64_t kMaxUnlistedTargets = int64_t{1} << 20;
+
 struct GraphArc {
   int32_t tail = -1;
   int32_t head = -1;

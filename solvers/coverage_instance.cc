@@ -222,6 +222,7 @@ CoverageGraph ParseCoverageInstance(std::istream &in,
   std::optional<int64_t> depot; // range-checked once N is known
   int64_t depot_line = 0;
   int64_t nodes_line = 0;
+  int64_t targets_line = 0;
   int64_t num_arcs = 0;
   while (true) {
     if (!reader.Next()) {
@@ -253,6 +254,7 @@ CoverageGraph ParseCoverageInstance(std::istream &in,
       if (num_targets)
         reader.Fail("duplicated header key 'targets'");
       num_targets = reader.Integer(1, "target count", 0, kMaxCount);
+      targets_line = reader.line_number();
     } else if (key == "depot") {
       if (depot)
         reader.Fail("duplicated header key 'depot'");
@@ -355,6 +357,20 @@ CoverageGraph ParseCoverageInstance(std::istream &in,
                                  ids.end());
     graph.observation_offsets.push_back(
         static_cast<int64_t>(graph.observation_ids.size()));
+  }
+
+  // Nothing but the target ids backs the target count (kMaxUnlistedTargets
+  // in core/coverage_graph.h says why it is bounded).
+  const int64_t listed = static_cast<int64_t>(graph.observation_ids.size());
+  if (*num_targets > std::max(listed, kMaxUnlistedTargets)) {
+    reader.FailAt(targets_line,
+                  "targets " + std::to_string(*num_targets) +
+                      ": an instance declares at most max(L, " +
+                      std::to_string(kMaxUnlistedTargets) + ") = " +
+                      std::to_string(std::max(listed, kMaxUnlistedTargets)) +
+                      " targets for the L = " + std::to_string(listed) +
+                      " target ids its arcs list (more could only be "
+                      "targets that no arc observes)");
   }
 
   // Optional coords, then end of input.

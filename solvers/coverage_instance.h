@@ -22,7 +22,9 @@
 //
 // Values: N in [1, INT32_MAX] (an empty graph is an error), and without a
 // coords section also N <= max(2M + 1, 2^20) (below); d in [0, N); K and
-// M in [0, INT32_MAX]; tail and head in [0, N); cost a decimal number in
+// M in [0, INT32_MAX], and K <= max(L, 2^20) for the L target ids the arcs
+// list (after de-duplication; kMaxUnlistedTargets in core/coverage_graph.h
+// says why); tail and head in [0, N); cost a decimal number in
 // [0, kMaxArcCost = 1e12] (zero costs are allowed; NaN, inf and negative
 // costs are not) with all arc costs summing to at most
 // kMaxTotalArcCost = 1e15 (core/coverage_graph.h says why: walk costs stay

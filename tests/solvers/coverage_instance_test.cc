@@ -437,6 +437,29 @@ coords
             2);
 }
 
+// Found by reviewing what `solve` does after the fuzz harness's parse
+// (tests/fuzz/; replayed from
+// tests/data/regressions/coverage_instance_fuzzer/): the count alone sized the
+// solver's per-target arrays, tens of GiB.
+TEST(CoverageInstance, TheTargetCountIsBoundedByTheTargetIdsTheArcsList) {
+  const std::string huge = R"(coverwalk-instance 1
+nodes 2
+depot 0
+targets 2147483647
+arcs 2
+0 1 1 2 0 7
+1 0 1 1 7
+)";
+  EXPECT_EQ(ParseError(huge),
+            "test.inst, line 4: targets 2147483647: an instance declares at "
+            "most max(L, 1048576) = 1048576 targets for the L = 3 target ids "
+            "its arcs list (more could only be targets that no arc "
+            "observes)");
+  std::string at_the_bound = huge;
+  at_the_bound.replace(at_the_bound.find("2147483647"), 10, "1048576");
+  EXPECT_EQ(Parse(at_the_bound).num_targets, 1 << 20);
+}
+
 TEST(CoverageInstance, MissingFileIsAnErrorNamingIt) {
   try {
     ReadCoverageInstance("/nonexistent/dir/x.inst");
