@@ -6,14 +6,20 @@
 
 #include <algorithm>
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <exception>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
+#include <optional>
+#include <string_view>
 #include <utility>
+#include <vector>
 
 #include "core/errors.h"
 
@@ -78,6 +84,174 @@ void CheckFile(const std::string& path, const std::string& prefix) {
                      (error != 0 ? std::strerror(error) : "unknown error"));
   }
   std::fclose(file);
+}
+
+// --- structural checks before assimp -----------------------------------------
+//
+// assimp 5.2.5 (Debian 12) trusts what a file declares. A PLY header without
+// an end_header line runs its header parser off the end of its buffer (a
+// segfault) or round in an endless loop; PLY element counts and OFF vertex
+// and face counts far beyond what the file holds make it allocate and
+// initialise that many records (gigabytes, for minutes, from a 150-byte
+// file). The fuzz harnesses found these (tests/fuzz/, inputs in
+// tests/data/regressions/mesh_{ply,off}_fuzzer/). The checks below refuse
+// such files before assimp opens them. Each is a necessary condition of its
+// format, so no well-formed file is refused: a PLY header ends with
+// end_header and every element instance takes at least one byte of the
+// body; assimp reads an OFF file's vertices and faces one line each.
+// Formats are told apart as assimp does, by the lower-case extension.
+
+std::string LowerExtension(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  for (char& c : ext) {
+    c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  }
+  return ext;
+}
+
+bool IsBlank(char c) {
+  return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
+
+// Calls fn(begin, end) for each line text[begin, end) of `text`, split at
+// '\n' and at '\r' (so "\r\n" gives an empty line, which the checks skip)
+// as assimp's line readers do, until fn returns false.
+template <typename Fn>
+void ForEachLine(const std::string& text, Fn&& fn) {
+  size_t begin = 0;
+  while (begin < text.size()) {
+    size_t end = text.find_first_of("\r\n", begin);
+    if (end == std::string::npos) end = text.size();
+    if (!fn(begin, end)) return;
+    begin = end + 1;
+  }
+}
+
+// Whitespace-separated tokens of text[begin, end).
+std::vector<std::string_view> Tokens(const std::string& text, size_t begin,
+                                     size_t end) {
+  std::vector<std::string_view> tokens;
+  size_t i = begin;
+  while (i < end) {
+    while (i < end && IsBlank(text[i])) ++i;
+    const size_t start = i;
+    while (i < end && !IsBlank(text[i])) ++i;
+    if (i > start) tokens.emplace_back(text.data() + start, i - start);
+  }
+  return tokens;
+}
+
+// The leading decimal digits of `token` as assimp's strtoul10 reads a count
+// (saturating instead of wrapping); nullopt when it starts with no digit.
+std::optional<uint64_t> LeadingCount(std::string_view token) {
+  if (token.empty() || token[0] < '0' || token[0] > '9') return std::nullopt;
+  uint64_t value = 0;
+  for (const char c : token) {
+    if (c < '0' || c > '9') break;
+    const uint64_t digit = static_cast<uint64_t>(c - '0');
+    value = value > (std::numeric_limits<uint64_t>::max() - digit) / 10
+                ? std::numeric_limits<uint64_t>::max()
+                : value * 10 + digit;
+  }
+  return value;
+}
+
+void CheckPlyStructure(const std::string& text, const std::string& prefix) {
+  std::vector<std::pair<std::string, uint64_t>> elements;
+  size_t body_begin = std::string::npos;
+  ForEachLine(text, [&](size_t begin, size_t end) {
+    const auto tokens = Tokens(text, begin, end);
+    if (tokens.empty()) return true;
+    if (tokens[0] == "end_header") {
+      body_begin = end + 1;
+      return false;
+    }
+    if (tokens[0] == "element" && tokens.size() >= 3) {
+      if (const std::optional<uint64_t> count = LeadingCount(tokens[2])) {
+        elements.emplace_back(std::string(tokens[1]), *count);
+      }
+    }
+    return true;
+  });
+  if (body_begin == std::string::npos) {
+    throw InputError(prefix +
+                     "corrupt PLY file: its header has no end_header line "
+                     "(the line that ends a PLY header)");
+  }
+  const uint64_t body_bytes =
+      body_begin < text.size() ? text.size() - body_begin : 0;
+  for (const auto& [name, count] : elements) {
+    if (count > body_bytes) {
+      throw InputError(prefix + "corrupt PLY file: element '" + name +
+                       "' declares " + std::to_string(count) +
+                       " instances, but only " + std::to_string(body_bytes) +
+                       " bytes follow the header (truncated?)");
+    }
+  }
+}
+
+void CheckOffStructure(const std::string& text, const std::string& prefix) {
+  // The first five tokens ('#' starts a comment), then the non-blank lines
+  // after the one that holds the face count.
+  std::vector<std::pair<std::string_view, size_t>> tokens;  // token, line
+  std::vector<size_t> line_ends;  // of the lines holding those tokens
+  uint64_t blank_free_lines = 0;  // non-blank lines after them
+  ForEachLine(text, [&](size_t begin, size_t end) {
+    if (tokens.size() >= 5) {
+      blank_free_lines += !Tokens(text, begin, end).empty();
+      return true;
+    }
+    const size_t hash =
+        std::string_view(text).substr(begin, end - begin).find('#');
+    const auto line = Tokens(
+        text, begin, hash == std::string_view::npos ? end : begin + hash);
+    if (line.empty()) return true;
+    line_ends.push_back(end);
+    for (const std::string_view token : line) {
+      tokens.emplace_back(token, line_ends.size() - 1);
+    }
+    return true;
+  });
+  if (tokens.empty()) return;  // assimp says what is wrong
+  // The keyword [ST][C][N][4][n]OFF, optional; with 'n' a dimension follows.
+  size_t next = 0;
+  const std::string_view first = tokens[0].first;
+  size_t i = first.starts_with("ST") ? 2 : 0;
+  for (const char flag : {'C', 'N', '4'}) {
+    if (i < first.size() && first[i] == flag) ++i;
+  }
+  const bool has_dimension = i < first.size() && first[i] == 'n';
+  if (has_dimension) ++i;
+  if (first.substr(i).starts_with("OFF")) next = has_dimension ? 2 : 1;
+  if (next + 2 > tokens.size()) return;
+  const std::optional<uint64_t> vertices = LeadingCount(tokens[next].first);
+  const std::optional<uint64_t> faces = LeadingCount(tokens[next + 1].first);
+  if (!vertices || !faces) return;
+  // Lines that held tokens after the face count's line are data lines too.
+  uint64_t following =
+      blank_free_lines + (line_ends.size() - 1 - tokens[next + 1].second);
+  if (*vertices > following || *faces > following - *vertices) {
+    throw InputError(prefix + "corrupt OFF file: its header declares " +
+                     std::to_string(*vertices) + " vertices and " +
+                     std::to_string(*faces) + " faces, but only " +
+                     std::to_string(following) +
+                     (following == 1 ? " line follows" : " lines follow") +
+                     " (one per vertex and per face; truncated?)");
+  }
+}
+
+// The checks above for the file's format, if it has any.
+void CheckFileStructure(const std::string& path, const std::string& prefix) {
+  const std::string ext = LowerExtension(path);
+  if (ext != ".ply" && ext != ".off") return;
+  std::ifstream in(path, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)),
+                         std::istreambuf_iterator<char>());
+  if (!in.good() && !in.eof()) {
+    throw InputError(prefix + "cannot be read: " + std::strerror(errno));
+  }
+  if (ext == ".ply") CheckPlyStructure(text, prefix);
+  if (ext == ".off") CheckOffStructure(text, prefix);
 }
 
 // Row-major aiMatrix4x4 (column vectors, translation in a4, b4, c4).
@@ -243,6 +417,7 @@ LoadedMesh LoadMesh(const std::string& path, const MeshLoadOptions& options) {
     throw InputError(prefix + "invalid load options: " + error);
   }
   CheckFile(path, prefix);
+  CheckFileStructure(path, prefix);
 
   Assimp::Importer importer;
   // Keep the file's own axes (see mesh_loader.h) and its human-given names.

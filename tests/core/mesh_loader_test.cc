@@ -371,6 +371,63 @@ TEST(MeshLoader, CorruptFilesOfEveryFormatThrowInputErrorNotACrash) {
   }
 }
 
+// Files that assimp 5.2.5 crashed on, hung on or exhausted memory with; the
+// fuzz harnesses found them (inputs in tests/data/regressions/mesh_*_fuzzer/,
+// replayed by the FuzzReplay tests). LoadMesh refuses them first.
+
+TEST(MeshLoader, PlyHeaderWithoutEndHeaderIsAnInputErrorNotACrashOrAHang) {
+  coverwalk::test::TempDir dir("coverwalk_mesh_loader");
+  const std::string path = dir.Write(
+      "misspelt.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nelement face 1\n"
+      "property list uchar int vertex_indices\nend_h%ader\n0 0 0\n1 0 0\n"
+      "0 1 0\n3 0 1 2\n");
+  ExpectLoadFails(path, {"corrupt PLY file", "no end_header line"});
+}
+
+TEST(MeshLoader, PlyElementCountBeyondTheFileIsAnInputError) {
+  coverwalk::test::TempDir dir("coverwalk_mesh_loader");
+  const std::string path = dir.Write(
+      "huge_count.ply",
+      "ply\nformat binary_little_endian 1.0\nelement vertex 4000000000\n"
+      "property float x\nproperty float y\nproperty float z\nend_header\n"
+      "0123456789ab");
+  ExpectLoadFails(path, {"element 'vertex' declares 4000000000 instances",
+                         "only 12 bytes follow the header"});
+}
+
+TEST(MeshLoader, PlyWithCrLfLinesOrASpaceBeforeEndHeaderStillLoads) {
+  coverwalk::test::TempDir dir("coverwalk_mesh_loader");
+  const std::string path = dir.Write(
+      "crlf.ply",
+      "ply\r\nformat ascii 1.0\r\nelement vertex 3\r\nproperty float x\r\n"
+      "property float y\r\nproperty float z\r\nelement face 1\r\n"
+      "property list uchar int vertex_indices\r\n  end_header\r\n"
+      "0 0 0\r\n1 0 0\r\n0 1 0\r\n3 0 1 2\r\n");
+  EXPECT_EQ(LoadMesh(path, MeshLoadOptions()).mesh.num_triangles(), 1);
+}
+
+TEST(MeshLoader, OffCountsBeyondItsLinesAreAnInputErrorNotAHugeAllocation) {
+  coverwalk::test::TempDir dir("coverwalk_mesh_loader");
+  // 2^32 - 1 faces after 3 vertices: assimp allocated and initialised them
+  // all before reading a line.
+  ExpectLoadFails(
+      dir.Write("faces.off", "OFF\n3 4294967295 0\n0 0 0\n1 0 0\n0 1 0\n"),
+      {"corrupt OFF file", "declares 3 vertices and 4294967295 faces",
+       "only 3 lines follow"});
+  ExpectLoadFails(
+      dir.Write("vertices.off", "# comment\nCOFF 77777777777779 1 0\n0 0 0\n"),
+      {"declares 77777777777779 vertices and 1 faces", "only 1 line follows"});
+  // Counts exactly matching the lines (comments, blank lines and a face
+  // count on the keyword's line are fine).
+  EXPECT_EQ(LoadMesh(dir.Write("exact.off",
+                               "OFF 3 1 0\n\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
+                     MeshLoadOptions())
+                .mesh.num_triangles(),
+            1);
+}
+
 // --------------------------------------------------------------- options
 
 TEST(MeshLoadOptions, DefaultsAreValid) {
