@@ -14,6 +14,9 @@ packages=(
   libyaml-cpp-dev libcli11-dev
   libnanoflann-dev libboost-graph-dev libbenchmark-dev
   python3-matplotlib  # figures: experiments/scripts/plot_results.py
+  # fuzzing (preset fuzz, tests/fuzz/): clang and its libFuzzer/sanitizer
+  # runtimes
+  clang libclang-rt-14-dev
 )
 
 if [ "$(id -u)" -ne 0 ]; then
