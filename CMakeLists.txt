@@ -20,6 +20,28 @@ option(COVERWALK_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 set(COVERWALK_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
     "Folder holding meshes/ with the public test meshes")
 
+# Sanitizer builds (CMakePresets.json: presets `sanitize` and `tsan`). The
+# flags go on every target of the project, tests included, at compile and link
+# time; the dependencies are Debian's uninstrumented builds.
+set(COVERWALK_SANITIZE "" CACHE STRING
+    "Sanitizers to build with: empty, 'address,undefined' or 'thread'")
+set_property(CACHE COVERWALK_SANITIZE PROPERTY STRINGS "" "address,undefined" "thread")
+if(COVERWALK_SANITIZE STREQUAL "address,undefined")
+  # Any UB report is fatal (the test fails instead of printing and going on);
+  # frame pointers give ASan's malloc/free stacks their depth.
+  set(coverwalk_sanitize_flags
+      -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+elseif(COVERWALK_SANITIZE STREQUAL "thread")
+  set(coverwalk_sanitize_flags -fsanitize=thread -fno-omit-frame-pointer)
+elseif(NOT COVERWALK_SANITIZE STREQUAL "")
+  message(FATAL_ERROR "COVERWALK_SANITIZE='${COVERWALK_SANITIZE}': accepted are "
+                      "'' (none), 'address,undefined' and 'thread'")
+endif()
+if(coverwalk_sanitize_flags)
+  add_compile_options(${coverwalk_sanitize_flags})
+  add_link_options(${coverwalk_sanitize_flags})
+endif()
+
 add_library(coverwalk_warnings INTERFACE)
 target_compile_options(coverwalk_warnings INTERFACE -Wall -Wextra)
 if(COVERWALK_WERROR)
