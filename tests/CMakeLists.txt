@@ -1,14 +1,30 @@
 include(GoogleTest)
 
+# Per test; the sanitizer presets raise it (their builds run several times
+# slower), the tests themselves stay as they are.
+set(COVERWALK_TEST_TIMEOUT 300 CACHE STRING "Seconds one test may take before CTest stops it")
+
+# Suites that run code on several threads (ParallelFor, roadmap batches, the
+# walk verifier's legs, Cgl jobs, sweep jobs): built by this target and
+# labelled `parallel`, which is what the tsan preset builds and runs.
+add_custom_target(coverwalk_parallel_tests)
+
 # One executable per suite: suites build and fail independently.
+# coverwalk_add_test(name [PARALLEL] sources...)
 function(coverwalk_add_test name)
-  add_executable(${name} ${ARGN})
+  cmake_parse_arguments(PARSE_ARGV 1 arg "PARALLEL" "" "")
+  add_executable(${name} ${arg_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE coverwalk::experiments GTest::gtest_main coverwalk_warnings)
   target_compile_definitions(${name} PRIVATE
     COVERWALK_SHARED_DIR="${COVERWALK_SHARED_DIR}"
     COVERWALK_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     COVERWALK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+  set(properties TIMEOUT ${COVERWALK_TEST_TIMEOUT})
+  if(arg_PARALLEL)
+    list(APPEND properties LABELS parallel)
+    add_dependencies(coverwalk_parallel_tests ${name})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ${properties})
 endfunction()
 
 # core
@@ -17,16 +33,17 @@ coverwalk_add_test(mesh_cleaning_test core/mesh_cleaning_test.cc)
 coverwalk_add_test(mesh_loader_test core/mesh_loader_test.cc)
 coverwalk_add_test(structure_test core/structure_test.cc)
 coverwalk_add_test(procedural_structures_test core/procedural_structures_test.cc)
-coverwalk_add_test(ray_caster_test core/ray_caster_test.cc)
-coverwalk_add_test(collision_checker_test core/collision_checker_test.cc)
+coverwalk_add_test(ray_caster_test PARALLEL core/ray_caster_test.cc)
+coverwalk_add_test(collision_checker_test PARALLEL core/collision_checker_test.cc)
 coverwalk_add_test(scene_test core/scene_test.cc)
 coverwalk_add_test(node_index_test core/node_index_test.cc)
 coverwalk_add_test(sonar_model_test core/sonar_model_test.cc)
 coverwalk_add_test(swept_fan_test core/swept_fan_test.cc)
 coverwalk_add_test(observe_arc_reference_test core/observe_arc_reference_test.cc)
 coverwalk_add_test(coverage_graph_test core/coverage_graph_test.cc)
-coverwalk_add_test(view_search_test core/view_search_test.cc)
-coverwalk_add_test(roadmap_builder_test core/roadmap_builder_test.cc)
+coverwalk_add_test(view_search_test PARALLEL core/view_search_test.cc)
+coverwalk_add_test(roadmap_builder_test PARALLEL core/roadmap_builder_test.cc)
+coverwalk_add_test(parallel_for_test PARALLEL core/parallel_for_test.cc)
 coverwalk_add_test(interrupt_test core/interrupt_test.cc)
 coverwalk_add_test(memory_budget_test core/memory_budget_test.cc)
 
@@ -48,7 +65,7 @@ coverwalk_add_test(reduced_cost_fixing_test solvers/reduced_cost_fixing_test.cc)
 coverwalk_add_test(connectivity_separator_test solvers/connectivity_separator_test.cc)
 coverwalk_add_test(gomory_hu_tree_test solvers/gomory_hu_tree_test.cc)
 coverwalk_add_test(parity_separator_test solvers/parity_separator_test.cc)
-coverwalk_add_test(cgl_separator_test solvers/cgl_separator_test.cc)
+coverwalk_add_test(cgl_separator_test PARALLEL solvers/cgl_separator_test.cc)
 coverwalk_add_test(postman_solver_test solvers/postman_solver_test.cc)
 coverwalk_add_test(restricted_search_test solvers/restricted_search_test.cc)
 
@@ -56,7 +73,7 @@ coverwalk_add_test(restricted_search_test solvers/restricted_search_test.cc)
 coverwalk_add_test(config_reader_test experiments/config_reader_test.cc)
 coverwalk_add_test(experiment_config_test experiments/experiment_config_test.cc)
 coverwalk_add_test(cli_test experiments/cli_test.cc)
-coverwalk_add_test(walk_verifier_test experiments/walk_verifier_test.cc)
+coverwalk_add_test(walk_verifier_test PARALLEL experiments/walk_verifier_test.cc)
 if(TARGET cli_test)
   target_compile_definitions(cli_test PRIVATE COVERWALK_BINARY="$<TARGET_FILE:coverwalk>")
   add_dependencies(cli_test coverwalk)
@@ -86,7 +103,7 @@ if(TARGET plot_test)
   target_compile_definitions(plot_test PRIVATE COVERWALK_BINARY="$<TARGET_FILE:coverwalk>")
   add_dependencies(plot_test coverwalk)
 endif()
-coverwalk_add_test(table_sweep_test experiments/table_sweep_test.cc)
+coverwalk_add_test(table_sweep_test PARALLEL experiments/table_sweep_test.cc)
 if(TARGET table_sweep_test)
   target_compile_definitions(table_sweep_test PRIVATE COVERWALK_BINARY="$<TARGET_FILE:coverwalk>")
   add_dependencies(table_sweep_test coverwalk)
