@@ -1,3 +1,11 @@
+// push_relabel_max_flow ends with BOOST_ASSERT(algo.is_flow()), which checks
+// flow conservation of the double capacities (LP values) with exact
+// equalities: a correct flow fails it by rounding, and a build without NDEBUG
+// aborts (connectivity_separator_test.cc, BoostPushRelabelMaxFlow). Boost's
+// asserts are off in this file, the only one that uses Boost.Graph; release
+// builds (NDEBUG) compile the same code as before.
+#define BOOST_DISABLE_ASSERTS
+
 #include "solvers/connectivity_separator.h"
 
 #include <algorithm>

@@ -18,6 +18,9 @@
 #include <string>
 #include <vector>
 
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/push_relabel_max_flow.hpp>
+
 #include "core/coverage_graph.h"
 #include "core/errors.h"
 #include "solvers/branch_and_cut.h"
@@ -402,6 +405,54 @@ TEST(ConnectivitySeparatorFractional, WeakBridgeIsCutWithDefaultOptions) {
     for (const LpRow& cut : cuts) best = std::max(best, Violation(cut, point));
     EXPECT_NEAR(best, 1.0 - bridge, 1e-9);
   }
+}
+
+// Why connectivity_separator.cc turns Boost's asserts off (the sanitize
+// preset builds without NDEBUG, and the test above then reaches it):
+// push_relabel_max_flow ends with BOOST_ASSERT(algo.is_flow()), and is_flow()
+// compares sums of double capacities exactly. Flows of 0.1 and 0.2 into a
+// 0.3 arc are a correct maximum flow that fails it by one rounding.
+TEST(BoostPushRelabelMaxFlow, IsFlowRejectsACorrectFlowOfDoublesByRounding) {
+  using Traits =
+      boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS>;
+  using Graph = boost::adjacency_list<
+      boost::vecS, boost::vecS, boost::directedS, boost::no_property,
+      boost::property<
+          boost::edge_capacity_t, double,
+          boost::property<boost::edge_residual_capacity_t, double,
+                          boost::property<boost::edge_reverse_t,
+                                          Traits::edge_descriptor>>>>;
+  Graph g(3);
+  auto capacity = boost::get(boost::edge_capacity, g);
+  auto residual = boost::get(boost::edge_residual_capacity, g);
+  auto reverse = boost::get(boost::edge_reverse, g);
+  auto add = [&](int u, int v, double c) {
+    const auto e = boost::add_edge(u, v, g).first;
+    const auto r = boost::add_edge(v, u, g).first;
+    capacity[e] = c;
+    capacity[r] = 0.0;
+    reverse[e] = r;
+    reverse[r] = e;
+  };
+  add(0, 1, 0.1);
+  add(0, 1, 0.2);
+  add(1, 2, 0.3);
+  ASSERT_NE(0.1 + 0.2, 0.3);
+  // What push_relabel_max_flow does, less its two asserts.
+  const auto index = boost::get(boost::vertex_index, g);
+  boost::detail::push_relabel<Graph, decltype(capacity), decltype(residual),
+                              decltype(reverse), decltype(index), double>
+      algo(g, capacity, residual, reverse, 0, 2, index);
+  const double flow = algo.maximum_preflow();
+  algo.convert_preflow_to_flow();
+  EXPECT_NEAR(flow, 0.3, 1e-15);
+  // Every residual capacity is within range and the arc into the sink is
+  // saturated: a maximum flow up to rounding.
+  for (auto [e, end] = boost::edges(g); e != end; ++e) {
+    EXPECT_GE(residual[*e], -1e-15);
+    EXPECT_LE(residual[*e], capacity[*e] + capacity[reverse[*e]] + 1e-15);
+  }
+  EXPECT_FALSE(algo.is_flow());
 }
 
 TEST(ConnectivitySeparatorFractional, NoGreedySetsAndNoMaxFlowFindNothingHere) {
