@@ -122,3 +122,15 @@ endif()
 # The libFuzzer harnesses' sources, built here as replay tests of
 # tests/data/regressions/ and their seeds (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)
+
+# sanitizers: the suppression files' rules, and for each entry a test that
+# shows the report in the dependency alone (the probe links assimp, not
+# coverwalk).
+add_executable(assimp_stl_leak_probe sanitizers/assimp_stl_leak_probe.cc)
+target_link_libraries(assimp_stl_leak_probe PRIVATE assimp::assimp coverwalk_warnings)
+coverwalk_add_test(sanitizer_suppressions_test sanitizers/sanitizer_suppressions_test.cc)
+if(TARGET sanitizer_suppressions_test)
+  target_compile_definitions(sanitizer_suppressions_test PRIVATE
+    ASSIMP_STL_LEAK_PROBE="$<TARGET_FILE:assimp_stl_leak_probe>")
+  add_dependencies(sanitizer_suppressions_test assimp_stl_leak_probe)
+endif()
