@@ -902,19 +902,21 @@ TEST_F(CoverageGraphFile, LoadValidatesTheGraphItReads) {
 
 // Found by reviewing what `solve` does after the fuzz harness's load
 // (tests/fuzz/; replayed from tests/data/regressions/coverage_graph_fuzzer/):
-// num_targets alone sized the solver's per-target arrays.
+// num_targets alone sized the solver's per-target arrays. 20 million targets
+// would fit in memory (memory_budget.h lets them through) but nothing backs
+// them.
 TEST_F(CoverageGraphFile, LoadBoundsNumTargetsByTheTargetIdsTheFileLists) {
   const CoverageGraph g = SmallGraph();  // 6 observation ids, 6 targets
   const std::string path = Path("targets.cwg");
   SaveCoverageGraph(g, path);
   const Layout l = LayoutOf(g);
   std::string bytes = ReadBytes(path);
-  PutLE<int32_t>(&bytes, l.num_targets, 2147483647);
+  PutLE<int32_t>(&bytes, l.num_targets, 20000000);
   Reseal(&bytes);
   WriteBytes(path, bytes);
   EXPECT_EQ(LoadError(path),
             "coverage graph file '" + path +
-                "': num_targets = 2147483647 exceeds max(L, 1048576) = "
+                "': num_targets = 20000000 exceeds max(L, 1048576) = "
                 "1048576 for the L = 6 target ids the file lists (observation "
                 "ids and unobservable nodes; core/coverage_graph.h, "
                 "kMaxUnlistedTargets)");

@@ -33,8 +33,9 @@ struct CommandResult {
   std::string output;  // stdout and stderr
 };
 
-// Runs `command` through the shell with stderr joined to stdout.
-CommandResult RunCommand(const std::string& command) {
+// Runs `command` through the shell with stderr joined to stdout (used only
+// by the AddressSanitizer build's tests).
+[[maybe_unused]] CommandResult RunCommand(const std::string& command) {
   CommandResult run;
   std::FILE* pipe = popen((command + " 2>&1").c_str(), "r");
   if (pipe == nullptr) return run;

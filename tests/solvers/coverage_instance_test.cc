@@ -396,17 +396,19 @@ arcs 1
 
 // Found while writing the fuzz harness (tests/fuzz/; replayed from
 // tests/data/regressions/coverage_instance_fuzzer/): the count alone used to
-// size the node array, 64 GiB for this 63-byte file.
+// size the node array, 64 GiB for a 63-byte file declaring 2^31 - 1 nodes
+// (which the memory check, memory_budget.h, now refuses first). 20 million
+// nodes fit in memory (~2.5 GiB) and are still refused: nothing backs them.
 TEST(CoverageInstance,
      WithoutCoordsTheNodeCountIsBoundedBeforeAnythingIsAllocated) {
   const std::string huge = R"(coverwalk-instance 1
-nodes 2147483647
+nodes 20000000
 depot 0
 targets 0
 arcs 0
 )";
   EXPECT_EQ(ParseError(huge),
-            "test.inst, line 2: nodes 2147483647: without a coords section "
+            "test.inst, line 2: nodes 20000000: without a coords section "
             "an instance declares at most max(2M + 1, 1048576) = 1048576 "
             "nodes for its M = 0 arcs (more could only be isolated nodes); "
             "give a coords section (one 'x y z' line per node) for more");
@@ -445,18 +447,18 @@ TEST(CoverageInstance, TheTargetCountIsBoundedByTheTargetIdsTheArcsList) {
   const std::string huge = R"(coverwalk-instance 1
 nodes 2
 depot 0
-targets 2147483647
+targets 20000000
 arcs 2
 0 1 1 2 0 7
 1 0 1 1 7
 )";
   EXPECT_EQ(ParseError(huge),
-            "test.inst, line 4: targets 2147483647: an instance declares at "
+            "test.inst, line 4: targets 20000000: an instance declares at "
             "most max(L, 1048576) = 1048576 targets for the L = 3 target ids "
             "its arcs list (more could only be targets that no arc "
             "observes)");
   std::string at_the_bound = huge;
-  at_the_bound.replace(at_the_bound.find("2147483647"), 10, "1048576");
+  at_the_bound.replace(at_the_bound.find("20000000"), 8, "1048576");
   EXPECT_EQ(Parse(at_the_bound).num_targets, 1 << 20);
 }
 
