@@ -1,5 +1,6 @@
 # coverwalk::core — geometry, meshes, structure, scene, vehicle and sonar model.
 add_library(coverwalk_core
+  buried_nodes.cc
   collision_checker.cc
   coverage_graph.cc
   cspace_sampler.cc
@@ -21,6 +22,7 @@ add_library(coverwalk_core
   triangle_mesh.cc
   vehicle_model.cc
   view_search.cc
+  winding_number.cc
 )
 add_library(coverwalk::core ALIAS coverwalk_core)
 target_include_directories(coverwalk_core PUBLIC ${PROJECT_SOURCE_DIR})

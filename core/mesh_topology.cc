@@ -27,12 +27,9 @@ int32_t FindRoot(std::vector<int32_t>& parent, int32_t v) {
   return v;
 }
 
-}  // namespace
-
-MeshTopologyReport ComputeTopology(const TriangleMesh& mesh) {
-  MeshTopologyReport report;
+// Every triangle's edges as EdgeKeys, sorted (equal edges adjacent).
+std::vector<uint64_t> SortedEdgeKeys(const TriangleMesh& mesh) {
   const int32_t num_vertices = mesh.num_vertices();
-
   std::vector<uint64_t> keys;
   keys.reserve(3 * mesh.triangles.size());
   for (const Triangle& tri : mesh.triangles) {
@@ -46,6 +43,31 @@ MeshTopologyReport ComputeTopology(const TriangleMesh& mesh) {
     keys.push_back(EdgeKey(tri[2], tri[0]));
   }
   std::sort(keys.begin(), keys.end());
+  return keys;
+}
+
+}  // namespace
+
+std::vector<std::array<int32_t, 2>> BoundaryEdges(const TriangleMesh& mesh) {
+  const std::vector<uint64_t> keys = SortedEdgeKeys(mesh);
+  std::vector<std::array<int32_t, 2>> edges;
+  for (size_t i = 0; i < keys.size();) {
+    size_t j = i + 1;
+    while (j < keys.size() && keys[j] == keys[i]) ++j;
+    if (j - i == 1) {
+      edges.push_back({static_cast<int32_t>(keys[i] >> 32),
+                       static_cast<int32_t>(keys[i] & 0xffffffffu)});
+    }
+    i = j;
+  }
+  return edges;
+}
+
+MeshTopologyReport ComputeTopology(const TriangleMesh& mesh) {
+  MeshTopologyReport report;
+  const int32_t num_vertices = mesh.num_vertices();
+
+  const std::vector<uint64_t> keys = SortedEdgeKeys(mesh);
   for (size_t i = 0; i < keys.size();) {
     size_t j = i + 1;
     while (j < keys.size() && keys[j] == keys[i]) ++j;

@@ -1,6 +1,7 @@
 // Edge and part statistics of a triangle mesh: is it closed, where is it open.
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -30,6 +31,10 @@ struct MeshTopologyReport {
 };
 
 MeshTopologyReport ComputeTopology(const TriangleMesh& mesh);
+
+// The boundary edges (used by exactly one triangle) as vertex pairs
+// {low, high}, sorted. Triangles with a repeated vertex add no edges.
+std::vector<std::array<int32_t, 2>> BoundaryEdges(const TriangleMesh& mesh);
 
 // The warnings a user should see about a mesh's topology: "open mesh: N
 // boundary edges" and "non-manifold mesh: N edges shared by 3 or more

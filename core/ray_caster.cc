@@ -246,6 +246,27 @@ RayCaster::RayCaster(const TriangleMesh& mesh)
 
 RayCaster::~RayCaster() = default;
 
+std::optional<RayCaster::Hit> RayCaster::FirstHit(const Vec3& from,
+                                                  const Vec3& to) const {
+  const Impl& im = *impl_;
+  RTCRayHit query;
+  bool non_finite = false;
+  if (!im.MakeRay(from, to, &query.ray, &non_finite)) return std::nullopt;
+  if (im.scene == nullptr) return std::nullopt;
+  query.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  query.hit.primID = RTC_INVALID_GEOMETRY_ID;
+  query.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  rtcIntersect1(im.scene, &context, &query);
+  im.CheckQuery("rtcIntersect1");
+  if (query.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
+  Hit hit;
+  hit.distance = query.ray.tfar;
+  hit.triangle = static_cast<int32_t>(query.hit.primID);
+  return hit;
+}
+
 bool RayCaster::Occluded(const Vec3& from, const Vec3& to) const {
   const Impl& im = *impl_;
   RTCRay ray;

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <span>
 
 #include "core/triangle_mesh.h"
@@ -51,6 +52,15 @@ class RayCaster {
   // aborts otherwise).
   void OccludedBatch(std::span<const Vec3> from, std::span<const Vec3> to,
                      std::span<uint8_t> occluded) const;
+
+  // The first triangle the sight line from `from` to `to` hits (the same
+  // segment as Occluded, either side), with its distance from `from` [m];
+  // nullopt when it hits none (or for non-finite input, unlike Occluded).
+  struct Hit {
+    double distance = 0.0;
+    int32_t triangle = -1;
+  };
+  std::optional<Hit> FirstHit(const Vec3& from, const Vec3& to) const;
 
  private:
   struct Impl;

@@ -129,12 +129,23 @@ double RoadmapResult::coverage() const {
   return static_cast<double>(graph.CountObservedTargets()) / graph.num_targets;
 }
 
+double RoadmapResult::exposed_coverage() const {
+  const int32_t exposed = graph.num_targets - buried;
+  if (exposed <= 0) return 1.0;
+  return static_cast<double>(graph.CountObservedTargets()) / exposed;
+}
+
 std::string RoadmapResult::OneLine() const {
   std::ostringstream out;
   out << "roadmap " << RoadmapStatusName(status) << ": " << graph.num_nodes()
       << " nodes, " << graph.num_arcs() / 2 << " edges, coverage "
-      << 100.0 * coverage() << "% of " << graph.num_targets << " nodes, "
-      << graph.unobservable.size() << " unobservable, " << seconds << " s";
+      << 100.0 * coverage() << "% of " << graph.num_targets << " nodes";
+  if (buried > 0) {
+    out << " (" << 100.0 * exposed_coverage() << "% of "
+        << graph.num_targets - buried << " exposed, " << buried << " buried)";
+  }
+  out << ", " << graph.unobservable.size() << " unobservable, " << seconds
+      << " s";
   return out.str();
 }
 
@@ -171,7 +182,7 @@ namespace {
 class Growth {
  public:
   Growth(const RoadmapOptions& options, const SonarModel& sonar,
-         const MotionValidator& validator)
+         const MotionValidator& validator, const BuriedNodes* buried)
       : options_(options),
         sonar_(sonar),
         validator_(validator),
@@ -181,12 +192,23 @@ class Growth {
         connector_distance_(options.connector_distance > 0.0
                                 ? options.connector_distance
                                 : sonar.options().max_range),
+        buried_(buried),
         start_(Clock::now()) {
     const int32_t targets = sonar.structure().size();
     result_.graph.num_targets = targets;
     observed_.assign(targets, 0);
     unobserved_ = targets;
     given_up_.assign(targets, 0);
+    if (buried_ != nullptr) {
+      CW_CHECK(static_cast<int32_t>(buried_->buried.size()) == targets,
+               "Build: buried has the wrong size for the structure");
+      for (int32_t k = 0; k < targets; ++k) {
+        if (!buried_->buried[k]) continue;
+        given_up_[k] = 1;  // never searched for
+        --unobserved_;
+      }
+    }
+    exposed_ = unobserved_;
   }
 
   RoadmapResult Run(const Configuration& q0) {
@@ -223,10 +245,9 @@ class Growth {
       const int32_t targets = result_.graph.num_targets;
       const bool stalled =
           result_.samples - last_gain_sample >= options_.stall_samples;
-      const bool sampling =
-          static_cast<double>(unobserved_) >=
-              options_.missing_view_fraction * targets &&
-          !stalled && result_.samples < options_.max_samples;
+      const bool sampling = static_cast<double>(unobserved_) >=
+                                options_.missing_view_fraction * exposed_ &&
+                            !stalled && result_.samples < options_.max_samples;
       if (sampling) {
         AddToGraph(&sampler);
       } else {
@@ -283,7 +304,11 @@ class Growth {
     for (int32_t k : seen) {
       if (!observed_[k]) {
         observed_[k] = 1;
-        --unobserved_;
+        if (IsBuried(k)) {
+          ++result_.buried_observed;
+        } else {
+          --unobserved_;
+        }
       }
     }
   }
@@ -499,15 +524,19 @@ class Growth {
     }
   }
 
+  bool IsBuried(int32_t k) const {
+    return buried_ != nullptr && buried_->buried[k] != 0;
+  }
+
   void Trace() {
     CoverageTracePoint point;
     point.seconds = Elapsed();
     point.samples = result_.samples;
     point.nodes = result_.graph.num_nodes();
     point.edges = result_.graph.num_arcs() / 2;
-    const int32_t targets = result_.graph.num_targets;
     point.coverage =
-        targets == 0 ? 1.0 : static_cast<double>(targets - unobserved_) / targets;
+        exposed_ == 0 ? 1.0
+                      : static_cast<double>(exposed_ - unobserved_) / exposed_;
     if (result_.seconds_to_95 < 0.0 && point.coverage >= 0.95) {
       result_.seconds_to_95 = point.seconds;
     }
@@ -522,9 +551,8 @@ class Growth {
     const double now = Elapsed();
     if (!final_line && now - last_progress_ < options_.progress_interval) return;
     last_progress_ = now;
-    const int32_t targets = result_.graph.num_targets;
     const double coverage =
-        targets == 0 ? 100.0 : 100.0 * (targets - unobserved_) / targets;
+        exposed_ == 0 ? 100.0 : 100.0 * (exposed_ - unobserved_) / exposed_;
     std::fprintf(stderr,
                  "roadmap: %6.2f%% covered, %d nodes, %d edges, %lld samples "
                  "(%.0f/s), %lld view searches, %.1f s%s\n",
@@ -546,7 +574,9 @@ class Growth {
       u.node = k;
       u.position = sonar_.structure().nodes[k].position;
       auto it = failure_.find(k);
-      u.reason = it != failure_.end() ? it->second
+      if (IsBuried(k)) ++result_.buried;
+      u.reason = IsBuried(k)            ? buried_->Reason(k)
+                 : it != failure_.end() ? it->second
                  : status == RoadmapResult::Status::kTimeLimit
                      ? "not reached before the time limit"
                  : status == RoadmapResult::Status::kInterrupted
@@ -554,8 +584,12 @@ class Growth {
                      : "not reached before the sample limit";
       graph.unobservable.push_back(std::move(u));
     }
-    if (status == RoadmapResult::Status::kComplete) {
+    if (status == RoadmapResult::Status::kComplete && result_.buried == 0) {
       result_.message = "every structure node is observed by some arc";
+    } else if (status == RoadmapResult::Status::kComplete) {
+      result_.message =
+          "every structure node is observed by some arc but the " +
+          std::to_string(result_.buried) + " buried ones";
     } else {
       std::ostringstream out;
       out << "coverage below 100%: " << graph.unobservable.size() << " of "
@@ -573,20 +607,23 @@ class Growth {
   ViewSearch view_search_;
   int threads_;
   double connector_distance_;
+  const BuriedNodes* buried_;  // may be null
   Clock::time_point start_;
   double last_progress_ = -1e9;
 
   RoadmapResult result_;
   std::vector<uint8_t> observed_;
-  int32_t unobserved_ = 0;
+  int32_t unobserved_ = 0;  // targets (nodes not buried) not yet observed
+  int32_t exposed_ = 0;     // targets
   std::vector<uint8_t> given_up_;
   std::map<int32_t, std::string> failure_;
 };
 
 }  // namespace
 
-RoadmapResult RoadmapBuilder::Build(const Configuration& q0) const {
-  Growth growth(options_, sonar_, validator_);
+RoadmapResult RoadmapBuilder::Build(const Configuration& q0,
+                                    const BuriedNodes* buried) const {
+  Growth growth(options_, sonar_, validator_, buried);
   return growth.Run(q0);
 }
 

@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "core/buried_nodes.h"
 #include "core/coverage_graph.h"
 #include "core/motion_validator.h"
 #include "core/sonar_model.h"
@@ -85,16 +86,19 @@ struct CoverageTracePoint {
   int64_t samples = 0;
   int32_t nodes = 0;
   int32_t edges = 0;       // roadmap edges (two arcs each)
-  double coverage = 0.0;   // observed structure nodes / all, in [0, 1]
+  // Observed targets / all targets, in [0, 1]: the targets are the
+  // structure nodes not classified buried (all of them without a BuriedNodes
+  // classification).
+  double coverage = 0.0;
 };
 
 struct RoadmapResult {
   enum class Status {
-    kComplete,           // every structure node observed
-    kUnobservable,       // all budgets ran, some nodes reported unobservable
-    kSampleLimit,        // max_samples reached with nodes left
-    kTimeLimit,          // time_limit reached with nodes left
-    kInterrupted,        // a stop request (core/interrupt.h) with nodes left
+    kComplete,      // every structure node observed (but the buried)
+    kUnobservable,  // all budgets ran, some nodes reported unobservable
+    kSampleLimit,   // max_samples reached with nodes left
+    kTimeLimit,     // time_limit reached with nodes left
+    kInterrupted,   // a stop request (core/interrupt.h) with nodes left
   };
   Status status = Status::kComplete;
   std::string message;
@@ -110,8 +114,18 @@ struct RoadmapResult {
   double seconds_to_95 = -1.0;     // first time coverage reached 95% (-1: never)
   double seconds_to_100 = -1.0;    // first time coverage reached 100%
   ObserveStats observe;
+  // Structure nodes classified buried (Build's `buried`) that no arc
+  // observes: listed unobservable with their reason, not targets.
+  int32_t buried = 0;
+  // Nodes classified buried that an arc does observe: they count as
+  // observed (so never as buried). Expected 0; a positive count means the
+  // classification was wrong for them.
+  int32_t buried_observed = 0;
 
+  // Observed structure nodes / all of them.
   double coverage() const;
+  // Observed structure nodes / those not buried (the roadmap's targets).
+  double exposed_coverage() const;
   std::string OneLine() const;
   std::string FullReport() const;
 };
@@ -123,8 +137,12 @@ class RoadmapBuilder {
   RoadmapBuilder(const RoadmapOptions& options, const SonarModel& sonar,
                  const MotionValidator& validator);
 
-  // Throws InputError when q0 is in collision or outside the box.
-  RoadmapResult Build(const Configuration& q0) const;
+  // Throws InputError when q0 is in collision or outside the box. Nodes
+  // `buried` marks (core/buried_nodes.h; its size must be the structure's)
+  // are not targets: no missing-view search for them, no wait for them
+  // before the build is complete; an arc that observes one still records it.
+  RoadmapResult Build(const Configuration& q0,
+                      const BuriedNodes* buried = nullptr) const;
 
  private:
   RoadmapOptions options_;

@@ -1,6 +1,7 @@
 # coverwalk::experiments — configs, the command line, runners and reports.
 add_library(coverwalk_experiments
   build_graph_command.cc
+  buried_check.cc
   config_reader.cc
   experiment_config.cc
   scene_builder.cc

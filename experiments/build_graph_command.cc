@@ -6,6 +6,7 @@
 #include <memory>
 #include <sstream>
 
+#include "core/buried_nodes.h"
 #include "core/errors.h"
 #include "core/inspection_problem.h"
 #include "experiments/experiment_config.h"
@@ -43,10 +44,19 @@ std::string FormatRoadmapSummary(int32_t structure_nodes,
   coverage << std::fixed << std::setprecision(2) << 100.0 * result.coverage()
            << "% (" << result.graph.unobservable.size() << " unobservable)";
   Row(out, "Coverage", coverage.str());
+  if (result.buried > 0) {
+    std::ostringstream exposed;
+    exposed << std::fixed << std::setprecision(2)
+            << 100.0 * result.exposed_coverage() << "% of "
+            << result.graph.num_targets - result.buried << " nodes ("
+            << result.buried << " buried inside the structure's solid)";
+    Row(out, "Coverage of exposed nodes", exposed.str());
+  }
   Row(out, "Samples / view searches",
       std::to_string(result.samples) + " / " +
           std::to_string(result.view_searches));
   for (const UnobservableNode& u : result.graph.unobservable) {
+    if (u.reason.rfind("buried", 0) == 0) continue;  // counted above
     std::ostringstream line;
     line << "node " << u.node << " at (" << u.position.x() << ", "
          << u.position.y() << ", " << u.position.z() << "): " << u.reason;
@@ -74,9 +84,11 @@ int RunBuildGraph(const BuildGraphArgs& args, std::ostream& out) {
       MakeInspectionProblem(config, std::move(built));
   const InspectionProblem& problem = *problem_ptr;
   const Configuration q0 = StartConfiguration(config, problem);
+  const BuriedNodes buried =
+      ClassifyBuriedNodes(problem, config.buried, config.planner.threads);
   const RoadmapBuilder builder(config.planner, problem.sonar(),
                                problem.validator());
-  const RoadmapResult result = builder.Build(q0);
+  const RoadmapResult result = builder.Build(q0, &buried);
   SaveCoverageGraph(result.graph, args.out);
   out << FormatRoadmapSummary(problem.structure().size(), triangles, result)
       << "  graph written to " << args.out << "\n";

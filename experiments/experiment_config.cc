@@ -360,6 +360,7 @@ void ReadStructure(ConfigMap& root, const std::filesystem::path& base_dir,
                    ExperimentConfig* config) {
   ConfigMap map = root.Require("structure").AsMap();
   map.Read("spacing", &config->structure.spacing, Range::AtLeast(0));
+  map.Read("exclude_buried", &config->buried.exclude);
   const ConfigValue parts_value = map.Require("parts");
   const std::vector<ConfigValue> entries = parts_value.AsList();
   if (entries.empty()) {
@@ -661,6 +662,7 @@ std::string ExperimentConfigYaml(const ExperimentConfig& config,
 
   y.Line(0, "structure:");
   y.Key(2, "spacing", FormatNumber(config.structure.spacing));
+  y.Key(2, "exclude_buried", Bool(config.buried.exclude));
   y.Line(2, "parts:");
   for (const PartConfig& part : config.parts) WritePart(part, &y);
 

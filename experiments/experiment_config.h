@@ -12,6 +12,10 @@
 //   seed: 1                      # planner seed (non-negative integer)
 //   structure:                   # required
 //     spacing: 0.5               # m, max node step; 0 = the mesh vertices
+//     exclude_buried: true       # nodes inside the scene's solid (faces of
+//                                # overlapping parts, core/buried_nodes.h)
+//                                # are not targets; false = every node is
+//                                # one, as before
 //     parts:                     # required, one or more
 //       - name: hull             # optional; default: the file stem or the
 //                                # procedural kind, made unique (sphere_2)
@@ -99,7 +103,8 @@
 //       front_weight: 1.0
 //       max_iterations: 50
 //
-//   solver:                      # the postman solvers (solvers/postman_solver.h)
+//   solver:                      # the postman solvers
+//   (solvers/postman_solver.h)
 //     lp: clp                    # LP backend: clp | ipopt
 //     time_limit: 60             # s, each mode's wall time (exact mode
 //                                #   includes its IP (1) stage)
@@ -129,6 +134,7 @@
 #include <string>
 #include <vector>
 
+#include "core/buried_nodes.h"
 #include "core/geometry.h"
 #include "core/mesh_loader.h"
 #include "core/procedural_structures.h"
@@ -181,6 +187,8 @@ struct ExperimentConfig {
   std::string source_path;
   uint64_t seed = 1;
   StructureOptions structure;
+  // Buried structure nodes (core/buried_nodes.h): structure.exclude_buried.
+  BuriedNodeOptions buried;
   std::vector<PartConfig> parts;
   VehicleOptions vehicle;
   SonarOptions sonar;

@@ -1,6 +1,5 @@
 #include "experiments/plan_command.h"
 
-
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
@@ -15,6 +14,7 @@
 #include <string_view>
 #include <utility>
 
+#include "core/buried_nodes.h"
 #include "core/check.h"
 #include "core/coverage_graph.h"
 #include "core/errors.h"
@@ -22,6 +22,7 @@
 #include "core/inspection_problem.h"
 #include "core/interrupt.h"
 #include "core/roadmap_builder.h"
+#include "core/winding_number.h"
 #include "experiments/build_graph_command.h"
 #include "experiments/config_reader.h"
 #include "experiments/experiment_config.h"
@@ -57,27 +58,6 @@ std::string Position(const Vec3& p) {
 
 void Row(std::ostream& out, const std::string& name, const std::string& value) {
   out << "  " << std::left << std::setw(30) << name << value << "\n";
-}
-
-// The generalised winding number of the scene's triangles around `p`
-// (Jacobson et al. 2013): the sum of the triangles' signed solid angles over
-// 4 pi, by Van Oosterom and Strackee's formula. About 1 inside a closed,
-// outward-oriented part, 0 outside it.
-double WindingNumber(const TriangleMesh& mesh, const Vec3& p) {
-  double sum = 0.0;
-  for (int32_t t = 0; t < mesh.num_triangles(); ++t) {
-    const Vec3 a = mesh.Corner(t, 0) - p;
-    const Vec3 b = mesh.Corner(t, 1) - p;
-    const Vec3 c = mesh.Corner(t, 2) - p;
-    const double la = a.norm();
-    const double lb = b.norm();
-    const double lc = c.norm();
-    const double numerator = a.dot(b.cross(c));
-    const double denominator =
-        la * lb * lc + a.dot(b) * lc + a.dot(c) * lb + b.dot(c) * la;
-    sum += 2.0 * std::atan2(numerator, denominator);
-  }
-  return sum / (4.0 * kPi);
 }
 
 // The roadmap builder checks q0 too, but only after DIR exists and without
@@ -295,10 +275,15 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
         << std::flush;
   }
 
-  // Roadmap.
+  // Buried nodes, then the roadmap.
+  const BuriedNodes buried =
+      ClassifyBuriedNodes(problem, config.buried, config.planner.threads);
+  if (config.buried.exclude) {
+    err << "plan: " << buried.OneLine() << "\n" << std::flush;
+  }
   const RoadmapBuilder builder(config.planner, problem.sonar(),
                                problem.validator());
-  const RoadmapResult roadmap = builder.Build(q0);
+  const RoadmapResult roadmap = builder.Build(q0, &buried);
   const CoverageGraph& graph = roadmap.graph;
   err << "plan: roadmap: " << roadmap.OneLine() << "\n" << std::flush;
 
@@ -403,6 +388,8 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
     j.Field("nodes", problem.structure().size());
     j.Field("triangles", triangles);
     j.Field("parts", parts);
+    j.Field("exclude_buried", config.buried.exclude);
+    j.Field("buried", buried.count);
     j.EndObject();
     j.Key("roadmap");
     j.BeginObject();
@@ -416,6 +403,9 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
     j.Field("seconds_to_100", NullIfNegative(roadmap.seconds_to_100));
     j.Field("seconds", roadmap.seconds);
     j.Field("coverage", roadmap.coverage());
+    j.Field("coverage_exposed", roadmap.exposed_coverage());
+    j.Field("buried", roadmap.buried);
+    j.Field("buried_observed", roadmap.buried_observed);
     j.Key("unobservable").BeginArray();
     for (const UnobservableNode& u : graph.unobservable) {
       j.BeginObject();

@@ -46,6 +46,7 @@ coverwalk_add_test(roadmap_builder_test PARALLEL core/roadmap_builder_test.cc)
 coverwalk_add_test(parallel_for_test PARALLEL core/parallel_for_test.cc)
 coverwalk_add_test(interrupt_test core/interrupt_test.cc)
 coverwalk_add_test(memory_budget_test core/memory_budget_test.cc)
+coverwalk_add_test(buried_nodes_test PARALLEL core/buried_nodes_test.cc)
 
 # solvers
 coverwalk_add_test(lp_backend_test solvers/lp_backend_test.cc)
@@ -72,6 +73,7 @@ coverwalk_add_test(restricted_search_test solvers/restricted_search_test.cc)
 # experiments
 coverwalk_add_test(config_reader_test experiments/config_reader_test.cc)
 coverwalk_add_test(experiment_config_test experiments/experiment_config_test.cc)
+coverwalk_add_test(buried_check_test experiments/buried_check_test.cc)
 coverwalk_add_test(cli_test experiments/cli_test.cc)
 coverwalk_add_test(walk_verifier_test PARALLEL experiments/walk_verifier_test.cc)
 if(TARGET cli_test)

@@ -15,3 +15,8 @@ target_link_libraries(bench_postman PRIVATE coverwalk::experiments coverwalk_war
 # coverwalk-instance files, for bench_cuts.sh.
 add_executable(generate_instance generate_instance.cc)
 target_link_libraries(generate_instance PRIVATE coverwalk::solvers CLI11::CLI11 coverwalk_warnings)
+
+# The buried-node classification checked against the planner on configs and
+# meshes (core/buried_nodes.h; issue 11 item 6).
+add_executable(check_buried check_buried.cc)
+target_link_libraries(check_buried PRIVATE coverwalk::experiments CLI11::CLI11 coverwalk_warnings)

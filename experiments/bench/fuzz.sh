@@ -17,7 +17,8 @@
 # formats; -rss_limit_mb=2048 (also the largest single allocation),
 # -timeout=10 s per input. Leaks inside assimp are suppressed
 # (tests/fuzz/lsan.supp says why). Harnesses run COVERWALK_FUZZ_JOBS at a time
-# (default 2: the machines have 2 cores). Exit status 1 when any harness
+# (default 2: the machines have 2 cores); COVERWALK_FUZZ_ONLY="h1 h2" runs
+# only the harnesses named. Exit status 1 when any harness
 # found a crash, leak, hang or out-of-memory input, 2 when nothing is built.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
@@ -29,7 +30,12 @@ jobs=${COVERWALK_FUZZ_JOBS:-2}
 
 harnesses=()
 for bin in "$build"/tests/fuzz/*_fuzzer; do
-  [ -x "$bin" ] && harnesses+=("$(basename "$bin")")
+  [ -x "$bin" ] || continue
+  name=$(basename "$bin")
+  if [ -n "${COVERWALK_FUZZ_ONLY:-}" ] && [[ " $COVERWALK_FUZZ_ONLY " != *" $name "* ]]; then
+    continue
+  fi
+  harnesses+=("$name")
 done
 if [ ${#harnesses[@]} -eq 0 ] || [ ! -d "$build/fuzz/seeds" ]; then
   echo "error: no fuzz harnesses or seeds in $build/; build them first:" \

@@ -88,6 +88,38 @@ TEST(PointSegmentDistance, DegenerateSegmentIsAPoint) {
   EXPECT_EQ(PointSegmentDistance(a, a, a), 0.0);
 }
 
+TEST(ClosestPointOnTriangle, IsTheFaceEdgeOrVertexPointNearestToP) {
+  const Vec3 a(0, 0, 0), b(2, 0, 0), c(0, 2, 0);
+  // Above the face: its foot.
+  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(0.5, 0.5, 3), a, b, c)
+                  .isApprox(Vec3(0.5, 0.5, 0), kTol));
+  // Beyond each vertex.
+  EXPECT_EQ(ClosestPointOnTriangle(Vec3(-1, -1, 1), a, b, c), a);
+  EXPECT_EQ(ClosestPointOnTriangle(Vec3(3, -1, 0), a, b, c), b);
+  EXPECT_EQ(ClosestPointOnTriangle(Vec3(-0.5, 4, 0), a, b, c), c);
+  // Beyond each edge: the foot on the edge.
+  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(1, -2, 1), a, b, c)
+                  .isApprox(Vec3(1, 0, 0), kTol));
+  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(-3, 1, 0), a, b, c)
+                  .isApprox(Vec3(0, 1, 0), kTol));
+  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(2, 2, 0), a, b, c)
+                  .isApprox(Vec3(1, 1, 0), kTol));
+  // Against brute force over a fine grid of the triangle.
+  for (const Vec3& p : {Vec3(0.3, 1.9, -0.7), Vec3(2.5, 0.4, 0.2),
+                        Vec3(-0.2, -0.3, 0.1), Vec3(0.9, 0.8, 0.05)}) {
+    double best = 1e300;
+    for (int i = 0; i <= 400; ++i) {
+      for (int j = 0; i + j <= 400; ++j) {
+        const Vec3 q = a + (i / 400.0) * (b - a) + (j / 400.0) * (c - a);
+        best = std::min(best, (q - p).norm());
+      }
+    }
+    const double got = (ClosestPointOnTriangle(p, a, b, c) - p).norm();
+    EXPECT_LE(got, best + 1e-12);
+    EXPECT_GE(got, best - 0.01);
+  }
+}
+
 TEST(TriangleCross, NormIsTwiceTheAreaAndFollowsTheWinding) {
   const Vec3 a(0, 0, 0), b(2, 0, 0), c(0, 3, 0);
   EXPECT_EQ(TriangleCross(a, b, c), Vec3(0, 0, 6));

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -45,6 +46,19 @@ TEST(MeshTopology, TetrahedronIsClosedWithSixManifoldEdgesAndOnePart) {
   EXPECT_TRUE(report.closed());
   EXPECT_EQ(report.bounds.min, Vec3(0, 0, 0));
   EXPECT_EQ(report.bounds.max, Vec3(1, 1, 1));
+}
+
+TEST(MeshTopology, BoundaryEdgesAreTheSortedPairsUsedOnce) {
+  EXPECT_TRUE(BoundaryEdges(Tetrahedron()).empty());
+  TriangleMesh square;
+  square.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0),
+                     Vec3(0, 1, 0)};
+  square.triangles = {{0, 1, 2}, {0, 2, 3}, {1, 1, 3}};  // last: no edges
+  const std::vector<std::array<int32_t, 2>> expected = {
+      {0, 1}, {0, 3}, {1, 2}, {2, 3}};
+  EXPECT_EQ(BoundaryEdges(square), expected);
+  EXPECT_EQ(static_cast<int64_t>(expected.size()),
+            ComputeTopology(square).boundary_edges);
 }
 
 TEST(MeshTopology, SingleTriangleHasThreeBoundaryEdgesAndIsOpen) {

@@ -55,6 +55,31 @@ TEST(RayCaster, SegmentThroughPlateIsOccluded) {
   EXPECT_TRUE(rays.Occluded(Vec3(0.25, 0.25, 3), Vec3(0.25, 0.25, -3)));
 }
 
+// Two plates at z = 0 and z = 2 (triangles 0-1 and 2-3): the first hit is
+// the nearer plate's triangle at its distance, from either side; a segment
+// that ends short of the plates, misses them or is not finite hits none.
+TEST(RayCaster, FirstHitNamesTheNearestTriangleAndItsDistance) {
+  TriangleMesh mesh = Plate(2.0, 0.0);
+  mesh.Append(Plate(2.0, 2.0));
+  const RayCaster rays(mesh);
+  const auto down = rays.FirstHit(Vec3(0.5, -0.25, 5), Vec3(0.5, -0.25, -5));
+  ASSERT_TRUE(down.has_value());
+  EXPECT_NEAR(down->distance, 3.0, 1e-5);
+  EXPECT_TRUE(down->triangle == 2 || down->triangle == 3) << down->triangle;
+  const auto up = rays.FirstHit(Vec3(0.5, -0.25, -1), Vec3(0.5, -0.25, 9));
+  ASSERT_TRUE(up.has_value());
+  EXPECT_NEAR(up->distance, 1.0, 1e-5);
+  EXPECT_TRUE(up->triangle == 0 || up->triangle == 1) << up->triangle;
+  // (0.5, -0.25) is below the diagonal from (-1, -1) to (1, 1): triangle 0.
+  EXPECT_EQ(up->triangle, 0);
+  EXPECT_FALSE(rays.FirstHit(Vec3(0, 0, 5), Vec3(0, 0, 3)).has_value());
+  EXPECT_FALSE(rays.FirstHit(Vec3(3, 0, 5), Vec3(3, 0, -5)).has_value());
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(rays.FirstHit(Vec3(nan, 0, 5), Vec3(0, 0, -5)).has_value());
+  EXPECT_FALSE(
+      RayCaster(TriangleMesh()).FirstHit(Vec3(0, 0, 1), Vec3(0, 0, -1)));
+}
+
 TEST(RayCaster, BothSidesOfATriangleBlock) {
   const RayCaster rays(Plate(2.0, 0.0));  // wound towards +z
   EXPECT_TRUE(rays.Occluded(Vec3(0.1, 0.2, 5), Vec3(0.1, 0.2, -5)));
