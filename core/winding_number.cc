@@ -38,6 +38,13 @@ double WindingNumber(const TriangleMesh& mesh, const Vec3& p) {
   return sum / (4.0 * kPi);
 }
 
+double WindingNumber(const TriangleMesh& mesh,
+                     std::span<const int32_t> triangles, const Vec3& p) {
+  double sum = 0.0;
+  for (int32_t t : triangles) sum += SolidAngle(mesh, t, p);
+  return sum / (4.0 * kPi);
+}
+
 FastWindingNumber::FastWindingNumber(const TriangleMesh& mesh, double accuracy)
     : mesh_(mesh), accuracy_(accuracy) {
   const int32_t n = mesh.num_triangles();

@@ -20,6 +20,9 @@ namespace coverwalk {
 // summed in double over every triangle: O(triangles). Exact up to rounding
 // away from the surface; on a triangle's plane its own term is 0.
 double WindingNumber(const TriangleMesh& mesh, const Vec3& p);
+// The same over the triangles listed (indices into mesh.triangles) only.
+double WindingNumber(const TriangleMesh& mesh,
+                     std::span<const int32_t> triangles, const Vec3& p);
 
 // An approximation of WindingNumber for many queries on one mesh, after
 // Barill, Dickson, Schmidt, Levin and Jacobson, "Fast winding numbers for

@@ -26,7 +26,7 @@ BuriedCheck CheckBuriedAgainstRoadmap(const ExperimentConfig& config,
 
   BuriedCheck check;
   check.nodes = problem->structure().size();
-  check.enclosed = buried.enclosed;
+  check.candidates = buried.candidates;
   check.buried = buried.count;
   check.classify_seconds = buried.seconds;
   check.old_seconds = old_roadmap.seconds;

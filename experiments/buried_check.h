@@ -16,7 +16,7 @@ namespace coverwalk {
 
 struct BuriedCheck {
   int32_t nodes = 0;     // structure nodes
-  int32_t enclosed = 0;  // BuriedNodes::enclosed
+  int32_t candidates = 0;  // BuriedNodes::candidates
   int32_t buried = 0;    // classified buried
   // Classified buried, yet observed by the roadmap that has every node as a
   // target: must be empty.

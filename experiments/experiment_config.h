@@ -12,8 +12,8 @@
 //   seed: 1                      # planner seed (non-negative integer)
 //   structure:                   # required
 //     spacing: 0.5               # m, max node step; 0 = the mesh vertices
-//     exclude_buried: true       # nodes inside the scene's solid (faces of
-//                                # overlapping parts, core/buried_nodes.h)
+//     exclude_buried: true       # nodes inside another closed part's solid
+//                                # (overlapping parts, core/buried_nodes.h)
 //                                # are not targets; false = every node is
 //                                # one, as before
 //     parts:                     # required, one or more

@@ -6,7 +6,7 @@
 //   check_buried CONFIG... [--set key=value]... [--seed N] [--threads N]
 //                [--no-rebuild]
 //
-// Prints per config: structure nodes, enclosed and buried counts, how many
+// Prints per config: structure nodes, candidate and buried counts, how many
 // buried nodes the old roadmap observes (must be 0), its unobservable count
 // and how many of those are buried, both roadmaps' times (the new one with
 // the classification) and view searches. Exit status 1 when any buried node
@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
   bool observed_buried = false;
   try {
     std::printf("%-28s %7s %8s %6s %8s %6s %7s %7s %7s %8s %8s\n", "config",
-                "nodes", "enclosed", "buried", "observed", "unobs", "of_them",
+                "nodes", "candidat", "buried", "observed", "unobs", "of_them",
                 "old_s", "new_s", "old_vs", "new_vs");
     for (const std::string& path : configs) {
       ExperimentConfig config = LoadExperimentInput(path, overrides);
@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
       }
       observed_buried = observed_buried || !c.observed_buried.empty();
       std::printf("%-28s %7d %8d %6d %8zu %6d %7d %7.2f %7.2f %7lld %8lld\n",
-                  path.c_str(), c.nodes, c.enclosed, c.buried,
+                  path.c_str(), c.nodes, c.candidates, c.buried,
                   c.observed_buried.size(), c.unobservable,
                   c.buried_unobservable, c.old_seconds, c.new_seconds,
                   static_cast<long long>(c.old_view_searches),

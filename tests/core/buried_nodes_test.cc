@@ -149,21 +149,27 @@ TEST(BuriedNodes, FacesOfTwoOverlappingBoxesInsideEachOtherAreBuried) {
     if (depth > 1e-6) {
       ++inside;
       EXPECT_EQ(b.buried[k], 1) << "node " << k << " depth " << depth;
-      EXPECT_GE(b.winding[k], 1.0 - 1e-9) << k;
+      EXPECT_EQ(b.holder[k], 1 - Part(*p, k)) << k;  // component = part here
     } else if (depth < -1e-6) {
       EXPECT_EQ(b.buried[k], 0) << "node " << k << " depth " << depth;
     }
   }
   EXPECT_GT(inside, 20);
   EXPECT_GE(b.count, inside);
-  EXPECT_GE(b.enclosed, b.count);
-  EXPECT_EQ(b.sight_lines, BuriedNodeOptions().rays + 1);  // closed: no holes
+  EXPECT_GE(b.candidates, b.count);
+  EXPECT_EQ(b.closed_components, 2);
+  ASSERT_EQ(b.components.size(), 2u);
+  EXPECT_EQ(b.components[0].triangles, 12);
   for (int32_t k = 0; k < p->structure().size(); ++k) {
     if (!b.buried[k]) continue;
-    EXPECT_EQ(b.Reason(k).rfind("buried inside the structure's solid", 0), 0u)
-        << b.Reason(k);
-    break;
+    EXPECT_EQ(b.Reason(k),
+              std::string("buried inside the closed solid of part '") +
+                  (Part(*p, k) == 0 ? "b" : "a") + "' (component " +
+                  std::to_string(1 - Part(*p, k)) + ", 12 triangles)");
   }
+  EXPECT_NE(b.OneLine().find(std::to_string(b.count) + " of "),
+            std::string::npos)
+      << b.OneLine();
 }
 
 // A closed cylinder (radius 0.5) through a 0.5 m plate: the cylinder's wall
@@ -287,12 +293,12 @@ TEST(BuriedNodes, BladeRootsInsideAnOpenHubSeeOutThroughItsEnds) {
   EXPECT_EQ(b.count, hub_faces);
 }
 
-TEST(BuriedNodes, NothingOfASingleOpenSheetIsEnclosedOrBuried) {
+TEST(BuriedNodes, NothingOfASingleOpenSheetIsBuried) {
   std::vector<ScenePart> parts;
   parts.push_back(Part("sheet", Sheet(2.0)));
   const auto p = Problem(std::move(parts), 0.2);
   const BuriedNodes b = Classify(*p);
-  EXPECT_EQ(b.enclosed, 0);
+  EXPECT_EQ(b.closed_components, 0);
   EXPECT_EQ(b.count, 0);
   for (uint8_t x : b.buried) EXPECT_EQ(x, 0);
 }
@@ -301,40 +307,49 @@ TEST(BuriedNodes, TheClassificationIsTheSameOnAnyThreadCount) {
   const auto p = BladesInHub(/*caps=*/true);
   const BuriedNodes one = Classify(*p, 1);
   const BuriedNodes three = Classify(*p, 3);
+  EXPECT_GT(one.count, 0);
   EXPECT_EQ(one.buried, three.buried);
-  EXPECT_EQ(one.enclosed, three.enclosed);
-  ASSERT_EQ(one.winding.size(), three.winding.size());
-  for (size_t k = 0; k < one.winding.size(); ++k) {
-    if (std::isnan(one.winding[k])) {
-      EXPECT_TRUE(std::isnan(three.winding[k])) << k;
-    } else {
-      EXPECT_EQ(one.winding[k], three.winding[k]) << k;
-    }
-  }
+  EXPECT_EQ(one.holder, three.holder);
+  EXPECT_EQ(one.candidates, three.candidates);
 }
 
-TEST(BuriedNodes, OffClassifiesNothingAndBadOptionsAreInputErrors) {
+TEST(BuriedNodes, OffClassifiesNothing) {
   const auto p = BladesInHub(/*caps=*/true);
   BuriedNodeOptions off;
   off.exclude = false;
   const BuriedNodes b = ClassifyBuriedNodes(*p, off, 0);
   EXPECT_EQ(b.count, 0);
-  EXPECT_EQ(b.enclosed, 0);
+  EXPECT_EQ(b.candidates, 0);
   EXPECT_EQ(b.buried.size(), static_cast<size_t>(p->structure().size()));
-  BuriedNodeOptions bad;
-  bad.rays = 2;
-  try {
-    ClassifyBuriedNodes(*p, bad, 0);
-    ADD_FAILURE() << "rays = 2 accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("rays = 2"), std::string::npos)
-        << e.what();
+  for (uint8_t x : b.buried) EXPECT_EQ(x, 0);
+}
+
+// A closed hub with a hole cut in its cap (an open part): the blade roots
+// inside could be seen through the hole, so none is buried; the hub's faces
+// inside the closed blades still are.
+TEST(BuriedNodes, NothingInsideAPartWithAHoleIsBuried) {
+  TriangleMesh hub = Cylinder(1.0, -1.0, 1.0, 48, /*caps=*/true);
+  hub.triangles.pop_back();  // one cap triangle gone: a hole
+  const Eigen::Isometry3d to_x(
+      Eigen::AngleAxisd(kPi / 2, Vec3::UnitY()).toRotationMatrix());
+  hub.Transform(to_x);
+  std::vector<ScenePart> parts;
+  parts.push_back(Part("hub", std::move(hub)));
+  parts.push_back(Part(
+      "blade", MakeBox(Aabb(Vec3(-0.4, -0.05, 0.3), Vec3(0.4, 0.05, 3.0)))));
+  const auto p = Problem(std::move(parts), 0.1);
+  const BuriedNodes b = Classify(*p);
+  EXPECT_EQ(b.closed_components, 1);
+  int hub_faces = 0;
+  for (int32_t k = 0; k < p->structure().size(); ++k) {
+    if (Part(*p, k) == 1) {
+      EXPECT_EQ(b.buried[k], 0) << "blade node " << k;
+    } else if (BladeDepth(0, p->structure().nodes[k].position) > 1e-3) {
+      ++hub_faces;
+      EXPECT_EQ(b.buried[k], 1) << "hub node " << k;
+    }
   }
-  bad = BuriedNodeOptions();
-  bad.min_winding = 0.0;
-  std::string error;
-  EXPECT_FALSE(bad.IsValid(&error));
-  EXPECT_NE(error.find("min_winding"), std::string::npos) << error;
+  EXPECT_GT(hub_faces, 5);
 }
 
 RoadmapOptions Quiet() {

@@ -27,7 +27,7 @@ TEST_P(BuriedCheckOnConfig, NoNodeTheRoadmapObservesIsClassifiedBuried) {
       << c.observed_buried.size() << " buried nodes observed, the first "
       << c.observed_buried.front();
   EXPECT_EQ(c.buried_unobservable, c.buried);
-  EXPECT_LE(c.buried, c.enclosed);
+  EXPECT_LE(c.buried, c.candidates);
   EXPECT_LE(c.buried_unobservable, c.unobservable);
 }
 
