@@ -8,11 +8,13 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "core/coverage_graph.h"
 #include "core/errors.h"
+#include "core/inspection_problem.h"
 
 namespace coverwalk::test {
 
@@ -62,6 +64,16 @@ inline std::string ErrorOf(const std::function<void()>& fn) {
   }
   ADD_FAILURE() << "expected an InputError";
   return "";
+}
+
+// The inspection problem of `parts` at `spacing` with the default sonar and
+// vehicle (heap-held: InspectionProblem is immovable).
+inline std::unique_ptr<InspectionProblem> MakeProblem(
+    std::vector<ScenePart> parts, double spacing) {
+  StructureOptions structure;
+  structure.spacing = spacing;
+  return std::make_unique<InspectionProblem>(std::move(parts), structure,
+                                             SonarOptions(), VehicleOptions());
 }
 
 inline bool StartsWith(const std::string& text, const std::string& prefix) {

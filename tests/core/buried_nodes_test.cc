@@ -17,16 +17,14 @@
 #include "core/procedural_structures.h"
 #include "core/roadmap_builder.h"
 #include "core/winding_number.h"
+#include "tests/test_support.h"
 
 namespace coverwalk {
 namespace {
 
 std::unique_ptr<InspectionProblem> Problem(std::vector<ScenePart> parts,
                                            double spacing) {
-  StructureOptions structure;
-  structure.spacing = spacing;
-  return std::make_unique<InspectionProblem>(std::move(parts), structure,
-                                             SonarOptions(), VehicleOptions());
+  return test::MakeProblem(std::move(parts), spacing);
 }
 
 ScenePart Part(const std::string& name, TriangleMesh mesh) {

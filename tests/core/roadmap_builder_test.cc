@@ -12,16 +12,14 @@
 #include "core/inspection_problem.h"
 #include "core/interrupt.h"
 #include "core/procedural_structures.h"
+#include "tests/test_support.h"
 
 namespace coverwalk {
 namespace {
 
 std::unique_ptr<InspectionProblem> Problem(std::vector<ScenePart> parts,
                                            double spacing) {
-  StructureOptions structure;
-  structure.spacing = spacing;
-  return std::make_unique<InspectionProblem>(std::move(parts), structure,
-                                             SonarOptions(), VehicleOptions());
+  return test::MakeProblem(std::move(parts), spacing);
 }
 
 std::vector<ScenePart> OnePart(TriangleMesh mesh) {
