@@ -16,7 +16,7 @@
 # Limits: -max_len 64 KiB for meshes and .cwg graphs, 16 KiB for text
 # formats; -rss_limit_mb=2048 (also the largest single allocation),
 # -timeout=10 s per input. Leaks inside assimp are suppressed
-# (tests/fuzz/lsan.supp says why). Harnesses run COVERWALK_FUZZ_JOBS at a time
+# (tests/sanitizers/lsan.supp says why, with a test). Harnesses run COVERWALK_FUZZ_JOBS at a time
 # (default 2: the machines have 2 cores); COVERWALK_FUZZ_ONLY="h1 h2" runs
 # only the harnesses named. Exit status 1 when any harness
 # found a crash, leak, hang or out-of-memory input, 2 when nothing is built.
@@ -59,7 +59,7 @@ run() {
   # frees, and keeps ASan from touching fresh pages on every run (page
   # faults are slow on these VMs: 1.6x the executions on the text formats).
   ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:quarantine_size_mb=32} \
-  LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/fuzz/lsan.supp} \
+  LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$PWD/tests/sanitizers/lsan.supp} \
   UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1} \
     "$build/tests/fuzz/$h" "$fuzz/corpus/$h" "$fuzz/seeds/$h" \
       -max_total_time="$seconds" -print_final_stats=1 -max_len="$max_len" \
