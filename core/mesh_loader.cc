@@ -223,13 +223,23 @@ void CheckOffStructure(const std::string& text, const std::string& prefix) {
   const bool has_dimension = i < first.size() && first[i] == 'n';
   if (has_dimension) ++i;
   if (first.substr(i).starts_with("OFF")) next = has_dimension ? 2 : 1;
-  if (next + 2 > tokens.size()) return;
-  const std::optional<uint64_t> vertices = LeadingCount(tokens[next].first);
-  const std::optional<uint64_t> faces = LeadingCount(tokens[next + 1].first);
+  // Text glued to the keyword ("COFF7777 1 0") is where assimp reads the
+  // vertex count from (fuzz regression mesh_off_fuzzer/coff_glued_counts.off:
+  // a 27 GB allocation).
+  std::vector<std::pair<std::string_view, size_t>> counts(
+      tokens.begin() +
+          static_cast<std::ptrdiff_t>(std::min(next, tokens.size())),
+      tokens.end());
+  if (next == 1 && first.size() > i + 3) {
+    counts.insert(counts.begin(), {first.substr(i + 3), tokens[0].second});
+  }
+  if (counts.size() < 2) return;
+  const std::optional<uint64_t> vertices = LeadingCount(counts[0].first);
+  const std::optional<uint64_t> faces = LeadingCount(counts[1].first);
   if (!vertices || !faces) return;
   // Lines that held tokens after the face count's line are data lines too.
   uint64_t following =
-      blank_free_lines + (line_ends.size() - 1 - tokens[next + 1].second);
+      blank_free_lines + (line_ends.size() - 1 - counts[1].second);
   if (*vertices > following || *faces > following - *vertices) {
     throw InputError(prefix + "corrupt OFF file: its header declares " +
                      std::to_string(*vertices) + " vertices and " +
