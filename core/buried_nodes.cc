@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <numeric>
+#include <limits>
 #include <optional>
+#include <span>
 
 #include "core/geometry.h"
+#include "core/mesh_topology.h"
 #include "core/parallel_for.h"
 #include "core/winding_number.h"
 
@@ -23,66 +25,16 @@ namespace {
 // A winding number within this of a non-zero integer: inside a closed part.
 constexpr double kIntegerTolerance = 1e-3;
 
-int32_t FindRoot(std::vector<int32_t>& parent, int32_t v) {
-  while (parent[static_cast<size_t>(v)] != v) {
-    parent[static_cast<size_t>(v)] =
-        parent[static_cast<size_t>(parent[static_cast<size_t>(v)])];
-    v = parent[static_cast<size_t>(v)];
+// The distance from p to the nearest of `triangles`.
+double DistanceToTriangles(const TriangleMesh& mesh,
+                           std::span<const int32_t> triangles, const Vec3& p) {
+  double nearest = std::numeric_limits<double>::infinity();
+  for (int32_t t : triangles) {
+    const Vec3 q = ClosestPointOnTriangle(p, mesh.Corner(t, 0),
+                                          mesh.Corner(t, 1), mesh.Corner(t, 2));
+    nearest = std::min(nearest, (q - p).norm());
   }
-  return v;
-}
-
-uint64_t EdgeKey(int32_t a, int32_t b) {
-  return (static_cast<uint64_t>(static_cast<uint32_t>(std::min(a, b))) << 32) |
-         static_cast<uint32_t>(std::max(a, b));
-}
-
-// The mesh's components (triangles joined through shared vertices),
-// numbered by their lowest triangle, and whether each is closed.
-std::vector<int32_t> Components(const TriangleMesh& mesh,
-                                std::vector<uint8_t>* closed) {
-  const int32_t nv = mesh.num_vertices();
-  std::vector<int32_t> parent(static_cast<size_t>(nv));
-  std::iota(parent.begin(), parent.end(), 0);
-  for (const Triangle& t : mesh.triangles) {
-    for (int c = 1; c < 3; ++c) {
-      const int32_t a = FindRoot(parent, t[0]);
-      const int32_t b = FindRoot(parent, t[c]);
-      if (a != b) parent[static_cast<size_t>(std::max(a, b))] = std::min(a, b);
-    }
-  }
-  std::vector<int32_t> component(mesh.triangles.size(), -1);
-  std::vector<int32_t> id_of_root(static_cast<size_t>(nv), -1);
-  int32_t next = 0;
-  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const int32_t root = FindRoot(parent, mesh.triangles[t][0]);
-    int32_t& id = id_of_root[static_cast<size_t>(root)];
-    if (id < 0) id = next++;
-    component[t] = id;
-  }
-  // Closed: every edge used by exactly two triangles (of its component:
-  // an edge's vertices belong to one), no triangle with a repeated vertex.
-  closed->assign(static_cast<size_t>(next), 1);
-  std::vector<std::pair<uint64_t, int32_t>> edges;  // key, component
-  edges.reserve(3 * mesh.triangles.size());
-  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
-    const Triangle& tri = mesh.triangles[t];
-    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
-      (*closed)[static_cast<size_t>(component[t])] = 0;
-      continue;
-    }
-    for (int e = 0; e < 3; ++e) {
-      edges.emplace_back(EdgeKey(tri[e], tri[(e + 1) % 3]), component[t]);
-    }
-  }
-  std::sort(edges.begin(), edges.end());
-  for (size_t i = 0; i < edges.size();) {
-    size_t j = i + 1;
-    while (j < edges.size() && edges[j].first == edges[i].first) ++j;
-    if (j - i != 2) (*closed)[static_cast<size_t>(edges[i].second)] = 0;
-    i = j;
-  }
-  return component;
+  return nearest;
 }
 
 }  // namespace
@@ -126,7 +78,7 @@ BuriedNodes ClassifyBuriedNodes(const InspectionProblem& problem,
   }
 
   std::vector<uint8_t> closed;
-  const std::vector<int32_t> component = Components(mesh, &closed);
+  const std::vector<int32_t> component = TriangleParts(mesh, &closed);
   const auto num_components = closed.size();
   result.components.resize(num_components);
   std::vector<Aabb> boxes(num_components);
@@ -160,7 +112,6 @@ BuriedNodes ClassifyBuriedNodes(const InspectionProblem& problem,
   const double ball = 1.5 * tol;
   const Aabb bounds = scene.Bounds();
   const double far = 2.0 * (bounds.max - bounds.min).norm() + 1.0;
-  const FastWindingNumber tree(mesh);  // for TrianglesNear
   std::vector<uint8_t> candidate(static_cast<size_t>(n), 0);
   ParallelFor(n, threads, [&](int i) {
     const auto k = static_cast<size_t>(i);
@@ -186,19 +137,7 @@ BuriedNodes ClassifyBuriedNodes(const InspectionProblem& problem,
       const double w = WindingNumber(mesh, solids[c], p);
       const double rounded = std::round(w);
       if (rounded == 0.0 || std::abs(w - rounded) > kIntegerTolerance) continue;
-      bool near = false;
-      for (int32_t t : tree.TrianglesNear(p, ball)) {
-        if (component[static_cast<size_t>(t)] != static_cast<int32_t>(c)) {
-          continue;
-        }
-        const Vec3 q = ClosestPointOnTriangle(
-            p, mesh.Corner(t, 0), mesh.Corner(t, 1), mesh.Corner(t, 2));
-        if ((q - p).norm() <= ball) {
-          near = true;
-          break;
-        }
-      }
-      if (near) continue;
+      if (DistanceToTriangles(mesh, solids[c], p) <= ball) continue;
       result.buried[k] = 1;
       result.holder[k] = static_cast<int32_t>(c);
       return;

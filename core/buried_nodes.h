@@ -34,7 +34,8 @@
 // Cost: a sight line along each node's normal first (a node whose line
 // escapes or reaches the front of a triangle is outside every outward-
 // oriented closed part it could be in), then, for the rest, the exact
-// winding number of each closed component whose bounding box holds the node.
+// winding number of, and distance to, each closed component whose bounding
+// box holds the node.
 // Deterministic and independent of the thread count.
 #pragma once
 

@@ -48,19 +48,47 @@ std::vector<uint64_t> SortedEdgeKeys(const TriangleMesh& mesh) {
 
 }  // namespace
 
-std::vector<std::array<int32_t, 2>> BoundaryEdges(const TriangleMesh& mesh) {
-  const std::vector<uint64_t> keys = SortedEdgeKeys(mesh);
-  std::vector<std::array<int32_t, 2>> edges;
-  for (size_t i = 0; i < keys.size();) {
-    size_t j = i + 1;
-    while (j < keys.size() && keys[j] == keys[i]) ++j;
-    if (j - i == 1) {
-      edges.push_back({static_cast<int32_t>(keys[i] >> 32),
-                       static_cast<int32_t>(keys[i] & 0xffffffffu)});
+std::vector<int32_t> TriangleParts(const TriangleMesh& mesh,
+                                   std::vector<uint8_t>* closed) {
+  const int32_t num_vertices = mesh.num_vertices();
+  std::vector<int32_t> parent(num_vertices);
+  std::iota(parent.begin(), parent.end(), 0);
+  for (const Triangle& tri : mesh.triangles) {
+    for (int corner = 1; corner < 3; ++corner) {
+      const int32_t a = FindRoot(parent, tri[0]);
+      const int32_t b = FindRoot(parent, tri[corner]);
+      if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
+  }
+  std::vector<int32_t> part(mesh.triangles.size(), -1);
+  std::vector<int32_t> id_of_root(num_vertices, -1);
+  int32_t next = 0;
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    int32_t& id = id_of_root[FindRoot(parent, mesh.triangles[t][0])];
+    if (id < 0) id = next++;
+    part[t] = id;
+  }
+  closed->assign(static_cast<size_t>(next), 1);
+  std::vector<std::pair<uint64_t, int32_t>> edges;  // key, part
+  edges.reserve(3 * mesh.triangles.size());
+  for (size_t t = 0; t < mesh.triangles.size(); ++t) {
+    const Triangle& tri = mesh.triangles[t];
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2]) {
+      (*closed)[part[t]] = 0;
+      continue;
+    }
+    for (int e = 0; e < 3; ++e) {
+      edges.emplace_back(EdgeKey(tri[e], tri[(e + 1) % 3]), part[t]);
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  for (size_t i = 0; i < edges.size();) {
+    size_t j = i + 1;
+    while (j < edges.size() && edges[j].first == edges[i].first) ++j;
+    if (j - i != 2) (*closed)[edges[i].second] = 0;
     i = j;
   }
-  return edges;
+  return part;
 }
 
 MeshTopologyReport ComputeTopology(const TriangleMesh& mesh) {

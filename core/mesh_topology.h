@@ -1,7 +1,6 @@
 // Edge and part statistics of a triangle mesh: is it closed, where is it open.
 #pragma once
 
-#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -32,9 +31,13 @@ struct MeshTopologyReport {
 
 MeshTopologyReport ComputeTopology(const TriangleMesh& mesh);
 
-// The boundary edges (used by exactly one triangle) as vertex pairs
-// {low, high}, sorted. Triangles with a repeated vertex add no edges.
-std::vector<std::array<int32_t, 2>> BoundaryEdges(const TriangleMesh& mesh);
+// The mesh's parts as ComputeTopology counts them (triangles joined through
+// shared vertices): the part of each triangle, numbered by each part's
+// lowest triangle, and in *closed (one entry per part) whether every edge
+// of the part is shared by exactly two of its triangles and none has a
+// repeated vertex.
+std::vector<int32_t> TriangleParts(const TriangleMesh& mesh,
+                                   std::vector<uint8_t>* closed);
 
 // The warnings a user should see about a mesh's topology: "open mesh: N
 // boundary edges" and "non-manifold mesh: N edges shared by 3 or more

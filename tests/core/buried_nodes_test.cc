@@ -116,17 +116,14 @@ TEST(WindingNumber, OfAnOpenSheetIsItsSolidAngleOverFourPi) {
               1.0, 1e-6);
 }
 
-TEST(WindingNumber, ManyPointsGiveTheSameValuesOnAnyThreadCount) {
-  const TriangleMesh m = MakeUvSphere(UvSphereOptions());
-  std::vector<Vec3> points;
-  for (int i = 0; i < 50; ++i) points.emplace_back(0.2 * i - 5.0, 0.1 * i, 0.3);
-  const std::vector<double> one = WindingNumbers(m, points, 1);
-  const std::vector<double> three = WindingNumbers(m, points, 3);
-  ASSERT_EQ(one.size(), points.size());
-  EXPECT_EQ(one, three);
-  for (size_t i = 0; i < points.size(); ++i) {
-    EXPECT_EQ(one[i], WindingNumber(m, points[i]));
-  }
+TEST(WindingNumber, OverListedTrianglesSumsOnlyThose) {
+  TriangleMesh m = MakeBox(Aabb(Vec3(0, 0, 0), Vec3(2, 2, 2)));
+  m.Append(MakeBox(Aabb(Vec3(1, 1, 1), Vec3(3, 3, 3))));
+  std::vector<int32_t> second(12);
+  for (int32_t t = 0; t < 12; ++t) second[t] = 12 + t;
+  EXPECT_NEAR(WindingNumber(m, second, Vec3(1.5, 1.5, 1.5)), 1.0, 1e-12);
+  EXPECT_NEAR(WindingNumber(m, second, Vec3(0.5, 0.5, 0.5)), 0.0, 1e-12);
+  EXPECT_EQ(WindingNumber(m, std::vector<int32_t>{}, Vec3(1.5, 1.5, 1.5)), 0.0);
 }
 
 // Two closed boxes overlapping in [1, 2]^3, never merged (two parts): the

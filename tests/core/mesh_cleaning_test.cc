@@ -3,7 +3,6 @@
 
 #include <gtest/gtest.h>
 
-#include <array>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -48,17 +47,19 @@ TEST(MeshTopology, TetrahedronIsClosedWithSixManifoldEdgesAndOnePart) {
   EXPECT_EQ(report.bounds.max, Vec3(1, 1, 1));
 }
 
-TEST(MeshTopology, BoundaryEdgesAreTheSortedPairsUsedOnce) {
-  EXPECT_TRUE(BoundaryEdges(Tetrahedron()).empty());
-  TriangleMesh square;
-  square.vertices = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 1, 0),
-                     Vec3(0, 1, 0)};
-  square.triangles = {{0, 1, 2}, {0, 2, 3}, {1, 1, 3}};  // last: no edges
-  const std::vector<std::array<int32_t, 2>> expected = {
-      {0, 1}, {0, 3}, {1, 2}, {2, 3}};
-  EXPECT_EQ(BoundaryEdges(square), expected);
-  EXPECT_EQ(static_cast<int64_t>(expected.size()),
-            ComputeTopology(square).boundary_edges);
+TEST(MeshTopology, TrianglePartsAreNumberedByLowestTriangleAndKnowIfClosed) {
+  TriangleMesh mesh;
+  mesh.vertices = {Vec3(5, 0, 0), Vec3(6, 0, 0), Vec3(5, 1, 0)};
+  mesh.triangles = {{0, 1, 2}};  // part 0: one open triangle
+  mesh.Append(Tetrahedron());    // part 1: closed
+  mesh.Append(Tetrahedron());
+  mesh.triangles.pop_back();  // part 2: a tetrahedron missing a face
+  std::vector<uint8_t> closed;
+  const std::vector<int32_t> parts = TriangleParts(mesh, &closed);
+  const std::vector<int32_t> expected = {0, 1, 1, 1, 1, 2, 2, 2};
+  EXPECT_EQ(parts, expected);
+  EXPECT_EQ(closed, (std::vector<uint8_t>{0, 1, 0}));
+  EXPECT_EQ(ComputeTopology(mesh).parts, 3);
 }
 
 TEST(MeshTopology, SingleTriangleHasThreeBoundaryEdgesAndIsOpen) {
