@@ -16,6 +16,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string_view>
 #include <utility>
@@ -93,13 +94,15 @@ void CheckFile(const std::string& path, const std::string& prefix) {
 // segfault) or round in an endless loop; PLY element counts and OFF vertex
 // and face counts far beyond what the file holds make it allocate and
 // initialise that many records (gigabytes, for minutes, from a 150-byte
-// file). The fuzz harnesses found these (tests/fuzz/, inputs in
+// file); a header that declares an element or its format twice makes it
+// abort or segfault. The fuzz harnesses found these (tests/fuzz/, inputs in
 // tests/data/regressions/mesh_{ply,off}_fuzzer/). The checks below refuse
 // such files before assimp opens them. Each is a necessary condition of its
 // format, so no well-formed file is refused: a PLY header ends with
-// end_header and every element instance takes at least one byte of the
-// body; assimp reads an OFF file's vertices and faces one line each.
-// Formats are told apart as assimp does, by the lower-case extension.
+// end_header, declares each element and its format once, and every element
+// instance takes at least one byte of the body; assimp reads an OFF file's
+// vertices and faces one line each. Formats are told apart as assimp does, by
+// the lower-case extension.
 
 std::string LowerExtension(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
@@ -158,13 +161,38 @@ std::optional<uint64_t> LeadingCount(std::string_view token) {
 
 void CheckPlyStructure(const std::string& text, const std::string& prefix) {
   std::vector<std::pair<std::string, uint64_t>> elements;
+  // Header keywords that a PLY file has once, with the line that has them:
+  // assimp 5.2.5 reads a second `element vertex` (or a second `format`
+  // line) into inconsistent meshes and aborts in its triangulation
+  // (ai_assert) or segfaults in ~Importer (fuzz regressions
+  // mesh_ply_fuzzer/abort_vertex_element_twice.ply and
+  // segv_format_line_twice.ply).
+  std::map<std::string, size_t, std::less<>> first_line;
   size_t body_begin = std::string::npos;
+  size_t line = 1, counted_to = 0;  // line number of text[counted_to]
   ForEachLine(text, [&](size_t begin, size_t end) {
+    line += static_cast<size_t>(
+        std::count(text.begin() + static_cast<std::ptrdiff_t>(counted_to),
+                   text.begin() + static_cast<std::ptrdiff_t>(begin), '\n'));
+    counted_to = begin;
     const auto tokens = Tokens(text, begin, end);
     if (tokens.empty()) return true;
     if (tokens[0] == "end_header") {
       body_begin = end + 1;
       return false;
+    }
+    std::string once;
+    if (tokens[0] == "format") once = "a 'format' line";
+    if (tokens[0] == "element" && tokens.size() >= 2) {
+      once = "element '" + std::string(tokens[1]) + "'";
+    }
+    if (!once.empty()) {
+      const auto [it, inserted] = first_line.emplace(once, line);
+      if (!inserted) {
+        throw InputError(prefix + "corrupt PLY file: its header has " + once +
+                         " twice (lines " + std::to_string(it->second) +
+                         " and " + std::to_string(line) + ")");
+      }
     }
     if (tokens[0] == "element" && tokens.size() >= 3) {
       if (const std::optional<uint64_t> count = LeadingCount(tokens[2])) {

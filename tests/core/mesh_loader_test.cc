@@ -397,6 +397,36 @@ TEST(MeshLoader, PlyElementCountBeyondTheFileIsAnInputError) {
                          "only 12 bytes follow the header"});
 }
 
+TEST(MeshLoader,
+     PlyHeaderDeclaringAnElementTwiceIsAnInputErrorNamingBothLines) {
+  // assimp aborted on this (ai_assert in its triangulation).
+  coverwalk::test::TempDir dir("coverwalk_mesh_loader");
+  const std::string path = dir.Write(
+      "twice.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+      "property float y\nproperty float z\nelement vertex 3\n"
+      "property float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n");
+  ExpectLoadFails(path,
+                  {"corrupt PLY file",
+                   "its header has element 'vertex' twice (lines 3 and 7)"});
+}
+
+TEST(MeshLoader, PlyHeaderWithASecondFormatLineIsAnInputError) {
+  // A second header inside the first one: assimp segfaulted in ~Importer.
+  // CR LF lines count as one line each.
+  coverwalk::test::TempDir dir("coverwalk_mesh_loader");
+  const std::string path = dir.Write(
+      "format_twice.ply",
+      "ply\r\nformat ascii 1.0\r\nelement vertex 3\r\nproperty float x\r\n"
+      "property float y\r\nproperty float typly\r\nformat ascii 1.0\r\n"
+      "property float z\r\nend_header\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n");
+  ExpectLoadFails(path,
+                  {"corrupt PLY file",
+                   "its header has a 'format' line twice (lines 2 and 7)"});
+}
+
 TEST(MeshLoader, PlyWithCrLfLinesOrASpaceBeforeEndHeaderStillLoads) {
   coverwalk::test::TempDir dir("coverwalk_mesh_loader");
   const std::string path = dir.Write(
