@@ -17,12 +17,14 @@
 #include <vector>
 
 #include "core/errors.h"
+#include "tests/mesh_bytes.h"
 #include "tests/test_support.h"
 
 namespace coverwalk {
 namespace {
 
 namespace fs = std::filesystem;
+using test::BinaryStl;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
@@ -32,33 +34,6 @@ std::string DataPath(const std::string& name) {
 
 std::string SharedMesh(const std::string& name) {
   return std::string(COVERWALK_SHARED_DIR) + "/meshes/" + name;
-}
-
-// Binary STL: 80-byte header, uint32 count, then per facet a normal, three
-// corners (float32 each) and a uint16 attribute; little endian (x86).
-std::string BinaryStl(const TriangleMesh& mesh, uint32_t declared_count) {
-  std::string bytes(80, ' ');
-  const auto put = [&](const void* data, size_t size) {
-    bytes.append(static_cast<const char*>(data), size);
-  };
-  put(&declared_count, 4);
-  for (int32_t t = 0; t < mesh.num_triangles(); ++t) {
-    const Vec3 n = mesh.TriangleNormal(t);
-    const float normal[3] = {static_cast<float>(n.x()),
-                             static_cast<float>(n.y()),
-                             static_cast<float>(n.z())};
-    put(normal, sizeof(normal));
-    for (int corner = 0; corner < 3; ++corner) {
-      const Vec3& p = mesh.Corner(t, corner);
-      const float xyz[3] = {static_cast<float>(p.x()),
-                            static_cast<float>(p.y()),
-                            static_cast<float>(p.z())};
-      put(xyz, sizeof(xyz));
-    }
-    const uint16_t attribute = 0;
-    put(&attribute, 2);
-  }
-  return bytes;
 }
 
 // The cube of tests/data/cube_*.{stl,obj,ply,off,dae}: [0, 1]^3, CCW out.

@@ -22,6 +22,7 @@
 #include "solvers/cbc_reference.h"
 #include "solvers/walk.h"
 #include "tests/test_support.h"
+#include "tests/walk_world.h"
 
 namespace coverwalk {
 namespace {
@@ -29,42 +30,9 @@ namespace {
 using test::Contains;
 using test::ErrorOf;
 
-// The sphere problem and its roadmap, built once for the suite.
-struct World {
-  std::unique_ptr<InspectionProblem> problem;
-  CoverageGraph graph;
-};
-
-const World& TheWorld() {
-  static const World* world = [] {
-    auto* w = new World;
-    std::vector<ScenePart> parts(1);
-    parts[0].name = "sphere";
-    UvSphereOptions sphere;
-    sphere.radius = 3.0;
-    sphere.segments = 12;
-    sphere.rings = 8;
-    parts[0].mesh = MakeUvSphere(sphere);
-    StructureOptions structure;
-    structure.spacing = 0.0;
-    w->problem = std::make_unique<InspectionProblem>(
-        std::move(parts), structure, SonarOptions(), VehicleOptions());
-    RoadmapOptions options;
-    options.seed = 3;
-    options.progress = false;
-    const Configuration q0{Vec3(0, 0, 6), -kPi / 2};
-    RoadmapResult r =
-        RoadmapBuilder(options, w->problem->sonar(), w->problem->validator())
-            .Build(q0);
-    EXPECT_EQ(r.status, RoadmapResult::Status::kComplete) << r.FullReport();
-    w->graph = std::move(r.graph);
-    return w;
-  }();
-  return *world;
-}
-
-const InspectionProblem& P() { return *TheWorld().problem; }
-const CoverageGraph& G() { return TheWorld().graph; }
+// The sphere problem and its roadmap (tests/walk_world.h), built once.
+const InspectionProblem& P() { return *test::TheWalkWorld().problem; }
+const CoverageGraph& G() { return test::TheWalkWorld().graph; }
 
 // The Euler walk from the depot travelling every arc once (the roadmap has
 // both arcs of every edge and is connected, so all-ones is balanced).

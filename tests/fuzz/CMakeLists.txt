@@ -14,9 +14,16 @@
 # found that once failed) and tests/fuzz/seeds/<harness>/, plus the fixtures
 # named below.
 
-add_library(coverwalk_fuzz_support STATIC fuzz_support.cc walk_world.cc)
+# The sphere problem of the walk verifier's tests (tests/walk_world.h),
+# defined here because the fuzz preset builds only this folder.
+add_library(coverwalk_walk_world STATIC ${PROJECT_SOURCE_DIR}/tests/walk_world.cc)
+target_link_libraries(coverwalk_walk_world
+  PUBLIC coverwalk::core
+  PRIVATE coverwalk_warnings)
+
+add_library(coverwalk_fuzz_support STATIC fuzz_support.cc)
 target_link_libraries(coverwalk_fuzz_support
-  PUBLIC coverwalk::experiments
+  PUBLIC coverwalk::experiments coverwalk_walk_world
   PRIVATE coverwalk_warnings)
 
 set(COVERWALK_FUZZ_REGRESSIONS "${PROJECT_SOURCE_DIR}/tests/data/regressions")

@@ -22,7 +22,8 @@
 #include "solvers/coverage_instance.h"
 #include "solvers/instance_generators.h"
 #include "solvers/walk.h"
-#include "tests/fuzz/walk_world.h"
+#include "tests/mesh_bytes.h"
+#include "tests/walk_world.h"
 
 namespace {
 
@@ -81,35 +82,6 @@ CoverageGraph TinyGraph() {
   g.SetMetadata("seed", "7");
   g.SetMetadata("config", "configs/sphere.yaml");
   return g;
-}
-
-// Binary STL: 80-byte header, uint32 count, per facet normal, three corners
-// (float32) and a uint16 attribute; little endian.
-std::string BinaryStl(const TriangleMesh& mesh) {
-  std::string bytes(80, ' ');
-  std::memcpy(bytes.data(), "binary stl seed", 15);
-  const auto put = [&](const void* data, size_t size) {
-    bytes.append(static_cast<const char*>(data), size);
-  };
-  const uint32_t count = static_cast<uint32_t>(mesh.num_triangles());
-  put(&count, 4);
-  for (int32_t t = 0; t < mesh.num_triangles(); ++t) {
-    const Vec3 n = mesh.TriangleNormal(t);
-    const float normal[3] = {static_cast<float>(n.x()),
-                             static_cast<float>(n.y()),
-                             static_cast<float>(n.z())};
-    put(normal, sizeof(normal));
-    for (int corner = 0; corner < 3; ++corner) {
-      const Vec3& p = mesh.Corner(t, corner);
-      const float xyz[3] = {static_cast<float>(p.x()),
-                            static_cast<float>(p.y()),
-                            static_cast<float>(p.z())};
-      put(xyz, sizeof(xyz));
-    }
-    const uint16_t attribute = 0;
-    put(&attribute, 2);
-  }
-  return bytes;
 }
 
 std::string BinaryPly(const TriangleMesh& mesh) {
@@ -188,7 +160,7 @@ int main(int argc, char** argv) {
   }
 
   // The walk harness's roadmap, and walks on it.
-  const fuzz::WalkWorld& world = fuzz::TheWalkWorld();
+  const test::WalkWorld& world = test::TheWalkWorld();
   const CoverageGraph& g = world.graph;
   Write("coverage_graph_fuzzer", "sphere_roadmap.cwg", GraphBytes(g));
   const Walk every_arc = ExtractWalk(g, std::vector<int32_t>(g.arcs.size(), 1));
@@ -214,7 +186,9 @@ int main(int argc, char** argv) {
   small_sphere.segments = 6;
   small_sphere.rings = 3;
   const TriangleMesh sphere = MakeUvSphere(small_sphere);
-  Write("mesh_stl_fuzzer", "sphere_binary.stl", BinaryStl(sphere));
+  Write("mesh_stl_fuzzer", "sphere_binary.stl",
+        test::BinaryStl(sphere, static_cast<uint32_t>(sphere.num_triangles()),
+                        "binary stl seed"));
   Write("mesh_ply_fuzzer", "sphere_binary.ply", BinaryPly(sphere));
   std::error_code ec;
   for (const fs::directory_entry& entry :

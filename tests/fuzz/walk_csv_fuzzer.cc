@@ -12,11 +12,11 @@
 #include "experiments/walk_csv.h"
 #include "experiments/walk_verifier.h"
 #include "tests/fuzz/fuzz_support.h"
-#include "tests/fuzz/walk_world.h"
+#include "tests/walk_world.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   using namespace coverwalk;
-  static const fuzz::WalkWorld& world = fuzz::TheWalkWorld();
+  static const test::WalkWorld& world = test::TheWalkWorld();
   static const fuzz::InputFile file("walk.csv");
   file.Write(data, size);
   std::vector<WalkWaypoint> rows;

@@ -1,13 +1,13 @@
-#include "tests/fuzz/walk_world.h"
+#include "tests/walk_world.h"
 
+#include <stdexcept>
 #include <utility>
 #include <vector>
 
 #include "core/procedural_structures.h"
 #include "core/roadmap_builder.h"
-#include "tests/fuzz/fuzz_support.h"
 
-namespace coverwalk::fuzz {
+namespace coverwalk::test {
 
 const WalkWorld& TheWalkWorld() {
   static const WalkWorld* world = [] {
@@ -32,7 +32,8 @@ const WalkWorld& TheWalkWorld() {
         RoadmapBuilder(options, w->problem->sonar(), w->problem->validator())
             .Build(q0);
     if (r.status != RoadmapResult::Status::kComplete) {
-      Fail("the walk harness's roadmap is incomplete:\n" + r.FullReport());
+      throw std::runtime_error("the walk world's roadmap is incomplete:\n" +
+                               r.FullReport());
     }
     w->graph = std::move(r.graph);
     return w;
@@ -40,4 +41,4 @@ const WalkWorld& TheWalkWorld() {
   return *world;
 }
 
-}  // namespace coverwalk::fuzz
+}  // namespace coverwalk::test
