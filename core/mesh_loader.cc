@@ -241,8 +241,12 @@ void CheckOffStructure(const std::string& text, const std::string& prefix) {
     return true;
   });
   if (tokens.empty()) return;  // assimp says what is wrong
-  // The keyword [ST][C][N][4][n]OFF, optional; with 'n' a dimension follows.
-  size_t next = 0;
+  // The keyword [ST][C][N][4][n]OFF. assimp strips those flag letters from
+  // the first token whether or not "OFF" follows ("OFF" is optional), then
+  // reads on from there: text glued to the keyword ("COFF7777 1 0") or left
+  // of a token without it ("C4444 ...") is read as a number (fuzz
+  // regressions mesh_off_fuzzer/coff_glued_counts.off: a 27 GB allocation;
+  // oom_flags_without_off.off: 5.7 GB). With 'n' a dimension comes first.
   const std::string_view first = tokens[0].first;
   size_t i = first.starts_with("ST") ? 2 : 0;
   for (const char flag : {'C', 'N', '4'}) {
@@ -250,17 +254,11 @@ void CheckOffStructure(const std::string& text, const std::string& prefix) {
   }
   const bool has_dimension = i < first.size() && first[i] == 'n';
   if (has_dimension) ++i;
-  if (first.substr(i).starts_with("OFF")) next = has_dimension ? 2 : 1;
-  // Text glued to the keyword ("COFF7777 1 0") is where assimp reads the
-  // vertex count from (fuzz regression mesh_off_fuzzer/coff_glued_counts.off:
-  // a 27 GB allocation).
-  std::vector<std::pair<std::string_view, size_t>> counts(
-      tokens.begin() +
-          static_cast<std::ptrdiff_t>(std::min(next, tokens.size())),
-      tokens.end());
-  if (next == 1 && first.size() > i + 3) {
-    counts.insert(counts.begin(), {first.substr(i + 3), tokens[0].second});
-  }
+  if (first.substr(i).starts_with("OFF")) i += 3;
+  std::vector<std::pair<std::string_view, size_t>> counts;
+  if (i < first.size()) counts.emplace_back(first.substr(i), tokens[0].second);
+  counts.insert(counts.end(), tokens.begin() + 1, tokens.end());
+  if (has_dimension && !counts.empty()) counts.erase(counts.begin());
   if (counts.size() < 2) return;
   const std::optional<uint64_t> vertices = LeadingCount(counts[0].first);
   const std::optional<uint64_t> faces = LeadingCount(counts[1].first);
@@ -290,6 +288,26 @@ void CheckFileStructure(const std::string& path, const std::string& prefix) {
   }
   if (ext == ".ply") CheckPlyStructure(text, prefix);
   if (ext == ".off") CheckOffStructure(text, prefix);
+}
+
+// Sets mesh->mPrimitiveTypes to the types its faces have, no more. A face
+// without corners (which assimp's validation lets pass) is an InputError.
+void ExactPrimitiveTypes(aiMesh* mesh, unsigned index,
+                         const std::string& prefix) {
+  unsigned types = 0;
+  for (unsigned f = 0; mesh->mFaces != nullptr && f < mesh->mNumFaces; ++f) {
+    const unsigned corners = mesh->mFaces[f].mNumIndices;
+    if (corners == 0) {
+      throw InputError(prefix + "corrupt: face " + std::to_string(f) + " of " +
+                       std::to_string(mesh->mNumFaces) + " in sub-mesh " +
+                       std::to_string(index) + " has no corners (truncated?)");
+    }
+    types |= corners == 1   ? aiPrimitiveType_POINT
+             : corners == 2 ? aiPrimitiveType_LINE
+             : corners == 3 ? aiPrimitiveType_TRIANGLE
+                            : aiPrimitiveType_POLYGON;
+  }
+  mesh->mPrimitiveTypes = types;
 }
 
 // Row-major aiMatrix4x4 (column vectors, translation in a4, b4, c4).
@@ -463,21 +481,38 @@ LoadedMesh LoadMesh(const std::string& path, const MeshLoadOptions& options) {
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
   const aiScene* scene = nullptr;
-  try {
-    // No JoinIdenticalVertices: our own weld is exact, deterministic and
-    // counted. ValidateDataStructure rejects inconsistent scenes.
-    scene = importer.ReadFile(
-        path, aiProcess_Triangulate | aiProcess_ValidateDataStructure);
-  } catch (const std::exception& e) {
-    throw InputError(prefix + "cannot be read as a mesh: " + e.what());
-  }
-  if (scene == nullptr) {
+  const auto refused = [&] {
     const char* reason = importer.GetErrorString();
-    throw InputError(
+    return InputError(
         prefix + "cannot be read as a mesh (corrupt, or a format " +
         "assimp does not know): " +
         (reason != nullptr && reason[0] != '\0' ? reason : "no reason given"));
+  };
+  try {
+    // No JoinIdenticalVertices: our own weld is exact, deterministic and
+    // counted. ValidateDataStructure rejects inconsistent scenes.
+    scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+    if (scene == nullptr) throw refused();
+    // Triangulation after the readers' primitive-type flags are made exact
+    // and faces without corners refused: on corrupt PLY files assimp's
+    // reader flags a mesh as holding polygons when no face has more than
+    // three corners (or faces have none), and its triangulation then aborts
+    // the process on an ai_assert (fuzz regressions
+    // mesh_ply_fuzzer/abort_*.ply). Its validation checks only that each
+    // face's type is among the flags.
+    for (unsigned i = 0; scene->mMeshes != nullptr && i < scene->mNumMeshes;
+         ++i) {
+      if (scene->mMeshes[i] != nullptr) {
+        ExactPrimitiveTypes(scene->mMeshes[i], i, prefix);
+      }
+    }
+    scene = importer.ApplyPostProcessing(aiProcess_Triangulate);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw InputError(prefix + "cannot be read as a mesh: " + e.what());
   }
+  if (scene == nullptr) throw refused();
   if ((scene->mFlags & AI_SCENE_FLAGS_INCOMPLETE) != 0) {
     throw InputError(prefix + "is incomplete (assimp flagged the scene)");
   }

@@ -402,6 +402,19 @@ TEST(MeshLoader, PlyHeaderWithASecondFormatLineIsAnInputError) {
                    "its header has a 'format' line twice (lines 2 and 7)"});
 }
 
+TEST(MeshLoader, PlyFaceWithoutCornersIsAnInputErrorNotAnAbort) {
+  // assimp flagged the mesh as polygons and its triangulation aborted on an
+  // ai_assert.
+  coverwalk::test::TempDir dir("coverwalk_mesh_loader");
+  const std::string path =
+      dir.Write("no_corners.ply",
+                "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\n"
+                "property float y\nproperty float z\nelement face 2\n"
+                "property list uchar int vertex_indices\nend_header\n"
+                "0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n0\n");
+  ExpectLoadFails(path, {"corrupt: face 1 of 2 in sub-mesh 0 has no corners"});
+}
+
 TEST(MeshLoader, PlyWithCrLfLinesOrASpaceBeforeEndHeaderStillLoads) {
   coverwalk::test::TempDir dir("coverwalk_mesh_loader");
   const std::string path = dir.Write(
@@ -424,6 +437,11 @@ TEST(MeshLoader, OffCountsBeyondItsLinesAreAnInputErrorNotAHugeAllocation) {
   ExpectLoadFails(
       dir.Write("vertices.off", "# comment\nCOFF 77777777777779 1 0\n0 0 0\n"),
       {"declares 77777777777779 vertices and 1 faces", "only 1 line follows"});
+  // Flag letters without "OFF" ('C' colours, the first '4' homogeneous
+  // coordinates): assimp reads the rest of the token as the vertex count (a
+  // 5.7 GB allocation), and so does the check.
+  ExpectLoadFails(dir.Write("flags.off", "C4444444444 1 0\n0 0 0\n"),
+                  {"declares 444444444 vertices and 1 faces"});
   // Counts exactly matching the lines (comments, blank lines and a face
   // count on the keyword's line are fine).
   EXPECT_EQ(LoadMesh(dir.Write("exact.off",
