@@ -68,7 +68,7 @@ coverwalk_add_test(gomory_hu_tree_test solvers/gomory_hu_tree_test.cc)
 coverwalk_add_test(parity_separator_test solvers/parity_separator_test.cc)
 coverwalk_add_test(cgl_separator_test PARALLEL solvers/cgl_separator_test.cc)
 coverwalk_add_test(postman_solver_test solvers/postman_solver_test.cc)
-coverwalk_add_test(restricted_search_test solvers/restricted_search_test.cc)
+coverwalk_add_test(restricted_search_test PARALLEL solvers/restricted_search_test.cc)
 
 # experiments
 coverwalk_add_test(config_reader_test experiments/config_reader_test.cc)

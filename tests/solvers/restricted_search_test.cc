@@ -5,13 +5,17 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <random>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "core/coverage_graph.h"
+#include "core/interrupt.h"
 #include "solvers/cbc_reference.h"
 #include "solvers/instance_generators.h"
 #include "solvers/postman_solver.h"
@@ -192,6 +196,56 @@ TEST(RestrictedSearch, BackgroundRunsGiveTheSameSearchAsOneThread) {
     runs += one.restricted_runs;
   }
   EXPECT_GT(runs, 3);  // not vacuous: the runs happened
+}
+
+TEST(RestrictedSearch,
+     StopRequestDuringBackgroundRunsEndsTheSearchWithItsWalk) {
+  // A stop request (SIGINT in the CLI) while restricted runs go on beside
+  // the search: both stop at their next safe point, the search waits for
+  // the run it started and keeps the best walk. An instance the exact mode
+  // does not prove within seconds (here its root alone takes > 2 s); the
+  // stop comes 3 s into the solve, when a run has gone on beside the search
+  // (one of 1.2-1.4 s by then, in three runs on the development machine).
+  GeometricInstanceOptions instance;
+  instance.num_nodes = 150;
+  instance.num_targets = 600;
+  instance.neighbours = 8;
+  instance.size_x = instance.size_y = 60.0;
+  instance.size_z = 10.0;
+  const CoverageGraph g = RandomGeometricCoverageInstance(5, instance).graph;
+  PostmanSolverOptions options;
+  options.search.time_limit_seconds = 600.0;
+  options.ip1_stage_node_limit = 1;  // on to the exact search at once
+  options.restricted_search.threads = 2;
+  ClearStopRequest();
+  std::atomic<bool> solved{false};
+  std::thread stopper([&] {
+    const auto until =
+        std::chrono::steady_clock::now() + std::chrono::seconds(3);
+    while (!solved && std::chrono::steady_clock::now() < until) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    if (!solved) RequestStop();
+  });
+  const auto start = std::chrono::steady_clock::now();
+  const PostmanSolution solution = SolveExactPostman(g, options);
+  solved = true;
+  stopper.join();
+  const bool stopped = StopRequested();
+  ClearStopRequest();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
+          .count();
+  ASSERT_TRUE(stopped) << "solved before the stop (instance too easy):\n"
+                       << solution.FullReport();
+  EXPECT_EQ(solution.search.status, BranchAndCutStatus::kInterrupted)
+      << solution.FullReport();
+  ASSERT_TRUE(solution.has_walk()) << solution.FullReport();
+  EXPECT_TRUE(ClosedAtDepot(g, solution.walk));
+  EXPECT_LE(solution.bound, solution.cost + 1e-9);
+  // Not a timing measurement: a bound on how late "the next safe point"
+  // may be (one LP or separation round, one restricted run's own stop).
+  EXPECT_LT(seconds, 120.0) << solution.FullReport();
 }
 
 TEST(RestrictedSearchOptions, NamesTheFieldOfAnInvalidValue) {
