@@ -54,6 +54,7 @@ find_package(fcl REQUIRED)
 find_package(assimp REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(Threads REQUIRED)
 

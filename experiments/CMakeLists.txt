@@ -4,6 +4,7 @@ add_library(coverwalk_experiments
   buried_check.cc
   config_reader.cc
   experiment_config.cc
+  json_files.cc
   scene_builder.cc
   mesh_info_command.cc
   plan_command.cc
@@ -19,8 +20,11 @@ add_library(coverwalk_experiments
 )
 add_library(coverwalk::experiments ALIAS coverwalk_experiments)
 target_include_directories(coverwalk_experiments PUBLIC ${PROJECT_SOURCE_DIR})
+# nlohmann_json is PUBLIC: json_files.h, a public header, is written in its
+# types.
 target_link_libraries(coverwalk_experiments
   PUBLIC coverwalk::core coverwalk::solvers yaml-cpp CLI11::CLI11
+         nlohmann_json::nlohmann_json
   PRIVATE coverwalk_warnings)
 # FindPlotScript() (plot_command.cc) looks for the installed plot script
 # relative to the running binary (share/coverwalk from bin/, whatever prefix

@@ -26,10 +26,10 @@
 #include "experiments/build_graph_command.h"
 #include "experiments/config_reader.h"
 #include "experiments/experiment_config.h"
+#include "experiments/json_files.h"
 #include "experiments/mesh_info_command.h"
 #include "experiments/plot_command.h"
 #include "experiments/result_exports.h"
-#include "experiments/result_files.h"
 #include "experiments/result_folder.h"
 #include "experiments/scene_builder.h"
 #include "experiments/solve_command.h"
@@ -145,28 +145,21 @@ struct ModeRun {
   std::optional<WalkVerifyResult> verification;  // when there is a walk
 };
 
-// `key`: the mode's solve (WritePostmanSolutionFields) and its verification
+// The mode's block: its solve (PostmanSolutionJson) and its verification
 // (null without a walk).
-void WriteModeJson(std::string_view key, const ModeRun& run, JsonWriter* json) {
-  JsonWriter& j = *json;
-  j.Key(key).BeginObject();
-  WritePostmanSolutionFields(run.solution, &j);
-  j.Key("verification");
+nlohmann::ordered_json ModeJson(const ModeRun& run) {
+  nlohmann::ordered_json j = PostmanSolutionJson(run.solution);
   if (!run.verification) {
-    j.Null();
+    j["verification"] = nullptr;
   } else {
     const WalkVerifyResult& v = *run.verification;
-    j.BeginObject();
-    j.Field("verified", v.verified());
-    j.Field("covered", v.covered_targets);
-    j.Field("observable", v.observable_targets);
-    j.Field("collision_arcs", v.collision_arcs);
-    j.Key("problems").BeginArray();
-    for (const std::string& p : v.problems) j.String(p);
-    j.EndArray();
-    j.EndObject();
+    j["verification"] = {{"verified", v.verified()},
+                         {"covered", v.covered_targets},
+                         {"observable", v.observable_targets},
+                         {"collision_arcs", v.collision_arcs},
+                         {"problems", v.problems}};
   }
-  j.EndObject();
+  return j;
 }
 
 void PrintMode(std::ostream& out, const ModeRun& run) {
@@ -370,82 +363,63 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   const bool interrupted = StopRequested();
   // The summary listing `files` (the last key).
   auto summary_json = [&](const std::vector<std::string>& files) {
-    JsonWriter j;
-    j.BeginObject();
-    j.Field("format", "coverwalk-plan-summary");
-    j.Field("version", int64_t{1});
-    j.Field("name", name);
-    j.Field("config", args.input);
-    j.Field("status", interrupted ? "interrupted" : "complete");
-    if (interrupted) j.Field("stopped_by", StopSignalName(StopSignal()));
-    j.Key("seed").Integer(static_cast<int64_t>(config.seed));
-    j.Key("overrides");
-    j.BeginArray();
-    for (const std::string& o : args.overrides) j.String(o);
-    j.EndArray();
-    j.Key("structure");
-    j.BeginObject();
-    j.Field("nodes", problem.structure().size());
-    j.Field("triangles", triangles);
-    j.Field("parts", parts);
-    j.Field("exclude_buried", config.buried.exclude);
-    j.Field("buried", buried.count);
-    j.EndObject();
-    j.Key("roadmap");
-    j.BeginObject();
-    j.Field("status", RoadmapStatusName(roadmap.status));
-    j.Field("graph_nodes", graph.num_nodes());
-    j.Field("graph_edges", graph.num_arcs() / 2);
-    j.Field("arcs", graph.num_arcs());
-    j.Field("observations", static_cast<int64_t>(graph.observation_ids.size()));
-    j.Field("memory_bytes", graph.MemoryBytes());
-    j.Field("seconds_to_95", NullIfNegative(roadmap.seconds_to_95));
-    j.Field("seconds_to_100", NullIfNegative(roadmap.seconds_to_100));
-    j.Field("seconds", roadmap.seconds);
-    j.Field("coverage", roadmap.coverage());
-    j.Field("coverage_exposed", roadmap.exposed_coverage());
-    j.Field("buried", roadmap.buried);
-    j.Field("buried_observed", roadmap.buried_observed);
-    j.Key("unobservable").BeginArray();
+    using Json = nlohmann::ordered_json;
+    Json j;
+    j["format"] = "coverwalk-plan-summary";
+    j["version"] = int64_t{1};
+    j["name"] = name;
+    j["config"] = args.input;
+    j["status"] = interrupted ? "interrupted" : "complete";
+    if (interrupted) j["stopped_by"] = StopSignalName(StopSignal());
+    j["seed"] = static_cast<int64_t>(config.seed);
+    j["overrides"] = args.overrides;
+    j["structure"] = {{"nodes", problem.structure().size()},
+                      {"triangles", triangles},
+                      {"parts", parts},
+                      {"exclude_buried", config.buried.exclude},
+                      {"buried", buried.count}};
+    Json r;
+    r["status"] = RoadmapStatusName(roadmap.status);
+    r["graph_nodes"] = graph.num_nodes();
+    r["graph_edges"] = graph.num_arcs() / 2;
+    r["arcs"] = graph.num_arcs();
+    r["observations"] = static_cast<int64_t>(graph.observation_ids.size());
+    r["memory_bytes"] = graph.MemoryBytes();
+    r["seconds_to_95"] = NullIfNegative(roadmap.seconds_to_95);
+    r["seconds_to_100"] = NullIfNegative(roadmap.seconds_to_100);
+    r["seconds"] = roadmap.seconds;
+    r["coverage"] = roadmap.coverage();
+    r["coverage_exposed"] = roadmap.exposed_coverage();
+    r["buried"] = roadmap.buried;
+    r["buried_observed"] = roadmap.buried_observed;
+    Json unobservable = Json::array();
     for (const UnobservableNode& u : graph.unobservable) {
-      j.BeginObject();
-      j.Field("node", u.node);
-      j.Key("position").BeginArray();
-      j.Number(u.position.x()).Number(u.position.y());
-      j.Number(u.position.z());
-      j.EndArray();
-      j.Field("reason", u.reason);
-      j.EndObject();
+      unobservable.push_back(
+          {{"node", u.node},
+           {"position", {u.position.x(), u.position.y(), u.position.z()}},
+           {"reason", u.reason}});
     }
-    j.EndArray();
-    j.Field("samples", roadmap.samples);
-    j.Field("view_searches", roadmap.view_searches);
-    j.EndObject();
-    if (approx) WriteModeJson("approx", *approx, &j);
-    if (exact) WriteModeJson("exact", *exact, &j);
-    j.Key("comparison");
-    j.BeginObject();
-    j.Field("approx_cost", approx_cost);
-    j.Field("exact_cost", exact_cost);
-    j.Field("exact_bound", exact ? exact->solution.bound : nan);
-    j.Field("exact_gap",
-            exact && exact->solution.has_walk() ? exact->solution.gap : nan);
-    j.Field("saving", approx_cost > 0.0 ? 1.0 - exact_cost / approx_cost : nan);
-    j.EndObject();
-    j.Key("seconds");
-    j.BeginObject();
-    j.Field("scene", scene_seconds);
-    j.Field("roadmap", roadmap.seconds);
-    j.Field("approx", approx ? approx->solution.seconds : nan);
-    j.Field("exact", exact ? exact->solution.seconds : nan);
-    j.Field("verify", verify_seconds);
-    j.Field("total", total_seconds);
-    j.EndObject();
-    j.Key("files").BeginArray();
-    for (const std::string& f : files) j.String(f);
-    j.EndArray();
-    j.EndObject();
-    return j.Finish();
+    r["unobservable"] = std::move(unobservable);
+    r["samples"] = roadmap.samples;
+    r["view_searches"] = roadmap.view_searches;
+    j["roadmap"] = std::move(r);
+    if (approx) j["approx"] = ModeJson(*approx);
+    if (exact) j["exact"] = ModeJson(*exact);
+    j["comparison"] = {
+        {"approx_cost", approx_cost},
+        {"exact_cost", exact_cost},
+        {"exact_bound", exact ? exact->solution.bound : nan},
+        {"exact_gap",
+         exact && exact->solution.has_walk() ? exact->solution.gap : nan},
+        {"saving", approx_cost > 0.0 ? 1.0 - exact_cost / approx_cost : nan}};
+    j["seconds"] = {{"scene", scene_seconds},
+                    {"roadmap", roadmap.seconds},
+                    {"approx", approx ? approx->solution.seconds : nan},
+                    {"exact", exact ? exact->solution.seconds : nan},
+                    {"verify", verify_seconds},
+                    {"total", total_seconds}};
+    j["files"] = files;
+    return JsonText(j);
   };
 
   // The figures read the summary from its draft: summary.json, whose

@@ -12,6 +12,7 @@
 #include "core/errors.h"
 #include "core/interrupt.h"
 #include "experiments/experiment_config.h"
+#include "experiments/json_files.h"
 #include "experiments/result_files.h"
 #include "solvers/coverage_instance.h"
 
@@ -31,95 +32,86 @@ CoverageGraph LoadGraphOrInstance(const std::string& path) {
   return ReadCoverageInstance(path);
 }
 
-void WritePostmanSolutionJson(const PostmanSolution& s, JsonWriter* json) {
-  json->BeginObject();
-  WritePostmanSolutionFields(s, json);
-  json->EndObject();
-}
-
-void WritePostmanSolutionFields(const PostmanSolution& s, JsonWriter* json) {
-  JsonWriter& j = *json;
-  j.Field("mode", PostmanModeName(s.mode));
-  j.Field("lp", LpBackendKindName(s.lp));
-  j.Field("status", PostmanStatusName(s.status));
-  j.Field("message", s.message);
-  j.Field("cost", s.has_walk() ? s.cost : std::nan(""));
-  j.Field("bound", s.bound);
-  j.Field("gap", s.has_walk() ? s.gap : std::nan(""));
-  j.Field("ip1_objective", s.ip1_objective);
-  j.Field("subtours", s.subtours);
-  j.Field("steps_in_subtours", s.subtour_steps);
-  j.Field("steps_in_path", s.total_steps);
-  j.Field("subtour_cost", s.subtour_cost);
-  j.Field("connecting_cost", s.connecting_cost);
-  j.Field("observable_targets", s.observable_targets);
-  j.Field("covered_targets", s.covered_targets);
-  j.Field("seconds", s.seconds);
+nlohmann::ordered_json PostmanSolutionJson(const PostmanSolution& s) {
+  using Json = nlohmann::ordered_json;
+  const double nan = std::nan("");
+  Json j;
+  j["mode"] = PostmanModeName(s.mode);
+  j["lp"] = LpBackendKindName(s.lp);
+  j["status"] = PostmanStatusName(s.status);
+  j["message"] = s.message;
+  j["cost"] = s.has_walk() ? s.cost : nan;
+  j["bound"] = s.bound;
+  j["gap"] = s.has_walk() ? s.gap : nan;
+  j["ip1_objective"] = s.ip1_objective;
+  j["subtours"] = s.subtours;
+  j["steps_in_subtours"] = s.subtour_steps;
+  j["steps_in_path"] = s.total_steps;
+  j["subtour_cost"] = s.subtour_cost;
+  j["connecting_cost"] = s.connecting_cost;
+  j["observable_targets"] = s.observable_targets;
+  j["covered_targets"] = s.covered_targets;
+  j["seconds"] = s.seconds;
   if (s.mode == PostmanMode::kExact) {
     // How the exact mode's time was split (its own IP (1) stage, the exact
     // branch-and-cut).
-    j.Key("time_split").BeginObject();
-    j.Field("ip1_stage_seconds", s.ip1_stage_seconds);
-    j.Field("search_seconds", s.search_seconds);
-    j.EndObject();
+    j["time_split"] = {{"ip1_stage_seconds", s.ip1_stage_seconds},
+                       {"search_seconds", s.search_seconds}};
   }
-  j.Key("presolve").BeginObject();
-  j.Field("status", PostmanPresolveStatusName(s.presolve.status));
-  j.Field("usable_arcs", s.presolve.num_usable_arcs);
-  j.Field("usable_nodes", s.presolve.num_usable_nodes);
-  j.Field("rows", static_cast<int64_t>(s.presolve.rows.size()));
-  j.Field("merged_rows", s.presolve.num_merged_rows);
-  j.Field("dominated_rows", s.presolve.num_dominated_rows);
-  j.Field("unreachable_targets",
-          static_cast<int64_t>(s.presolve.unreachable_targets.size()));
-  j.Field("seconds", s.presolve_seconds);
-  j.EndObject();
+  Json& presolve = j["presolve"];
+  presolve["status"] = PostmanPresolveStatusName(s.presolve.status);
+  presolve["usable_arcs"] = s.presolve.num_usable_arcs;
+  presolve["usable_nodes"] = s.presolve.num_usable_nodes;
+  presolve["rows"] = static_cast<int64_t>(s.presolve.rows.size());
+  presolve["merged_rows"] = s.presolve.num_merged_rows;
+  presolve["dominated_rows"] = s.presolve.num_dominated_rows;
+  presolve["unreachable_targets"] =
+      static_cast<int64_t>(s.presolve.unreachable_targets.size());
+  presolve["seconds"] = s.presolve_seconds;
   const BranchAndCutResult& r = s.search;
-  j.Key("search").BeginObject();
-  j.Field("status", BranchAndCutStatusName(r.status));
-  j.Field("objective", r.objective);
-  j.Field("bound", r.bound);
-  j.Field("root_lp_bound", r.root_lp_bound);
-  j.Field("root_bound", r.root_bound);
-  j.Field("nodes", r.nodes);
-  j.Field("open_nodes", r.open_nodes);
-  j.Field("lp_solves", r.lp_solves);
-  j.Field("lp_iterations", r.lp_iterations);
-  j.Field("lp_failures", r.lp_failures);
-  j.Field("cut_rounds", r.cut_rounds);
-  j.Field("cuts_added", r.cuts_added);
-  j.Field("heuristic_solutions", r.heuristic_solutions);
-  j.Field("seconds", r.seconds);
-  j.Field("lp_seconds", r.lp_seconds);
-  j.Field("separation_seconds", r.separation_seconds);
-  j.Field("heuristic_seconds", r.heuristic_seconds);
-  j.Key("separators").BeginArray();
+  Json search;
+  search["status"] = BranchAndCutStatusName(r.status);
+  search["objective"] = r.objective;
+  search["bound"] = r.bound;
+  search["root_lp_bound"] = r.root_lp_bound;
+  search["root_bound"] = r.root_bound;
+  search["nodes"] = r.nodes;
+  search["open_nodes"] = r.open_nodes;
+  search["lp_solves"] = r.lp_solves;
+  search["lp_iterations"] = r.lp_iterations;
+  search["lp_failures"] = r.lp_failures;
+  search["cut_rounds"] = r.cut_rounds;
+  search["cuts_added"] = r.cuts_added;
+  search["heuristic_solutions"] = r.heuristic_solutions;
+  search["seconds"] = r.seconds;
+  search["lp_seconds"] = r.lp_seconds;
+  search["separation_seconds"] = r.separation_seconds;
+  search["heuristic_seconds"] = r.heuristic_seconds;
+  Json separators = Json::array();
   for (const SeparatorReport& sep : r.separators) {
-    j.BeginObject();
-    j.Field("name", sep.name);
-    j.Field("calls", sep.calls);
-    j.Field("cuts_returned", sep.cuts_returned);
-    j.Field("cuts_added", sep.cuts_added);
-    j.Field("seconds", sep.seconds);
-    j.EndObject();
+    separators.push_back({{"name", sep.name},
+                          {"calls", sep.calls},
+                          {"cuts_returned", sep.cuts_returned},
+                          {"cuts_added", sep.cuts_added},
+                          {"seconds", sep.seconds}});
   }
-  j.EndArray();
+  search["separators"] = std::move(separators);
   if (s.cgl.rounds > 0) {
-    j.Key("cgl").BeginObject();
-    j.Field("rounds", s.cgl.rounds);
-    j.Field("setup_seconds", s.cgl.setup_seconds);
-    j.Field("resolve_pivots", s.cgl.resolve_pivots);
-    j.Field("cuts_generated", s.cgl.cuts_generated);
-    j.Field("cuts_rejected", s.cgl.cuts_rejected);
+    Json cgl;
+    cgl["rounds"] = s.cgl.rounds;
+    cgl["setup_seconds"] = s.cgl.setup_seconds;
+    cgl["resolve_pivots"] = s.cgl.resolve_pivots;
+    cgl["cuts_generated"] = s.cgl.cuts_generated;
+    cgl["cuts_rejected"] = s.cgl.cuts_rejected;
     for (int g = 0; g < kCglGenerators; ++g) {
-      j.Key(CglGeneratorName(g)).BeginObject();
-      j.Field("seconds", s.cgl.generator_seconds[static_cast<size_t>(g)]);
-      j.Field("cuts", s.cgl.generator_cuts[static_cast<size_t>(g)]);
-      j.EndObject();
+      const size_t i = static_cast<size_t>(g);
+      cgl[CglGeneratorName(g)] = {{"seconds", s.cgl.generator_seconds[i]},
+                                  {"cuts", s.cgl.generator_cuts[i]}};
     }
-    j.EndObject();
+    search["cgl"] = std::move(cgl);
   }
-  j.EndObject();
+  j["search"] = std::move(search);
+  return j;
 }
 
 namespace {
@@ -212,32 +204,25 @@ int RunSolve(const SolveArgs& args, std::ostream& out) {
         args.out + "/walk_" + PostmanModeName(s.mode) + ".csv";
     WriteFileAtomically(path, WalkCsv(graph, s.walk));
   }
-  JsonWriter json;
-  json.BeginObject();
-  json.Field("format", "coverwalk-solve-summary");
-  json.Field("version", int64_t{1});
-  json.Field("input", args.input);
+  nlohmann::ordered_json json;
+  json["format"] = "coverwalk-solve-summary";
+  json["version"] = int64_t{1};
+  json["input"] = args.input;
   const bool interrupted = StopRequested();
-  json.Field("status", interrupted ? "interrupted" : "complete");
-  if (interrupted) json.Field("stopped_by", StopSignalName(StopSignal()));
-  json.Key("graph").BeginObject();
-  json.Field("nodes", graph.num_nodes());
-  json.Field("arcs", graph.num_arcs());
-  json.Field("targets", graph.num_targets);
-  json.Field("observable_targets", graph.CountObservedTargets());
-  json.Field("depot", graph.depot);
-  json.EndObject();
-  json.Key("options").BeginObject();
-  json.Field("lp", args.lp);
-  json.Field("time_limit_seconds", args.time_limit);
-  json.Field("relative_gap", args.gap);
-  json.EndObject();
+  json["status"] = interrupted ? "interrupted" : "complete";
+  if (interrupted) json["stopped_by"] = StopSignalName(StopSignal());
+  json["graph"] = {{"nodes", graph.num_nodes()},
+                   {"arcs", graph.num_arcs()},
+                   {"targets", graph.num_targets},
+                   {"observable_targets", graph.CountObservedTargets()},
+                   {"depot", graph.depot}};
+  json["options"] = {{"lp", args.lp},
+                     {"time_limit_seconds", args.time_limit},
+                     {"relative_gap", args.gap}};
   for (const PostmanSolution& s : solutions) {
-    json.Key(PostmanModeName(s.mode));
-    WritePostmanSolutionJson(s, &json);
+    json[PostmanModeName(s.mode)] = PostmanSolutionJson(s);
   }
-  json.EndObject();
-  WriteFileAtomically(args.out + "/summary.json", json.Finish());
+  WriteJsonAtomically(args.out + "/summary.json", json);
   out << "results written to " << args.out << "/summary.json\n";
   if (interrupted) {
     out << "interrupted by " << StopSignalName(StopSignal())

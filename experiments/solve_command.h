@@ -11,6 +11,7 @@
 #pragma once
 
 #include <iosfwd>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
@@ -48,11 +49,8 @@ int RunSolve(const SolveArgs& args, std::ostream& out);
 // Loads a .cwg graph (by its "CWGRAPH" magic) or a coverage instance.
 CoverageGraph LoadGraphOrInstance(const std::string& path);
 
-// The per-mode block of summary.json (an object).
-class JsonWriter;
-void WritePostmanSolutionJson(const PostmanSolution& s, JsonWriter* json);
-// Its fields alone, into an object the caller has opened (plan adds its
-// verification beside them).
-void WritePostmanSolutionFields(const PostmanSolution& s, JsonWriter* json);
+// The per-mode block of summary.json: an object of the solve's fields, in
+// the summary's order (plan appends its verification after them).
+nlohmann::ordered_json PostmanSolutionJson(const PostmanSolution& s);
 
 }  // namespace coverwalk

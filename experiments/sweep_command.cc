@@ -31,6 +31,7 @@
 #include "core/interrupt.h"
 #include "experiments/config_reader.h"
 #include "experiments/experiment_config.h"
+#include "experiments/json_files.h"
 #include "experiments/plan_summary.h"
 #include "experiments/result_files.h"
 
@@ -112,40 +113,30 @@ std::string Now() {
 
 // ---------------------------------------------------------------- sweep.json
 
-std::string SweepJson(const SweepSpec& spec,
-                      const std::vector<SweepCell>& cells) {
-  JsonWriter j;
-  j.BeginObject();
-  j.Field("format", kSweepFormat);
-  j.Field("version", int64_t{1});
-  j.Field("sweep_file", fs::absolute(spec.path).lexically_normal().string());
-  j.Field("config", spec.config);
-  j.Field("config_path", spec.config_path);
-  j.Key("plan_args").BeginArray();
-  for (const std::string& a : spec.plan_args) j.String(a);
-  j.EndArray();
-  j.Key("parameters").BeginArray();
+nlohmann::ordered_json SweepJson(const SweepSpec& spec,
+                                 const std::vector<SweepCell>& cells) {
+  nlohmann::ordered_json j;
+  j["format"] = kSweepFormat;
+  j["version"] = int64_t{1};
+  j["sweep_file"] = fs::absolute(spec.path).lexically_normal().string();
+  j["config"] = spec.config;
+  j["config_path"] = spec.config_path;
+  j["plan_args"] = spec.plan_args;
+  nlohmann::ordered_json parameters = nlohmann::ordered_json::array();
   for (const SweepParameter& p : spec.parameters) {
-    j.BeginObject();
-    j.Field("key", p.key);
-    j.Key("values").BeginArray();
-    for (const std::string& v : p.values) j.String(v);
-    j.EndArray();
-    j.EndObject();
+    parameters.push_back({{"key", p.key}, {"values", p.values}});
   }
-  j.EndArray();
-  j.Key("cells").BeginArray();
+  j["parameters"] = std::move(parameters);
+  nlohmann::ordered_json cell_list = nlohmann::ordered_json::array();
   for (const SweepCell& c : cells) {
-    j.BeginObject();
-    j.Field("id", c.id);
-    j.Key("overrides").BeginArray();
-    for (const auto& [key, value] : c.assignment) j.String(key + "=" + value);
-    j.EndArray();
-    j.EndObject();
+    std::vector<std::string> overrides;
+    for (const auto& [key, value] : c.assignment) {
+      overrides.push_back(key + "=" + value);
+    }
+    cell_list.push_back({{"id", c.id}, {"overrides", overrides}});
   }
-  j.EndArray();
-  j.EndObject();
-  return j.Finish() + "\n";
+  j["cells"] = std::move(cell_list);
+  return j;
 }
 
 std::vector<std::string> StringArray(const JsonValue* v) {
@@ -229,7 +220,7 @@ void RecordOrCheckSweep(const std::string& out, const SweepSpec& spec,
     return;
   }
   EnsureDirectory(out);
-  WriteFileAtomically(path, SweepJson(spec, cells));
+  WriteJsonAtomically(path, SweepJson(spec, cells));
 }
 
 // ------------------------------------------------------------------ running

@@ -11,7 +11,7 @@ packages=(
   libembree-dev libfcl-dev libassimp-dev libgtest-dev
   # helpers (see third_party_notes/)
   coinor-libclp-dev coinor-libcbc-dev coinor-libcgl-dev coinor-libosi-dev
-  libyaml-cpp-dev libcli11-dev
+  libyaml-cpp-dev libcli11-dev nlohmann-json3-dev
   libnanoflann-dev libboost-graph-dev libbenchmark-dev
   python3-matplotlib  # figures: experiments/scripts/plot_results.py
   # fuzzing (preset fuzz, tests/fuzz/): clang and its libFuzzer/sanitizer

@@ -45,14 +45,14 @@ inline std::string ShellQuote(const std::string& s) {
   return out + "'";
 }
 
-// Runs `coverwalk <args>` (args already shell-quoted as needed), with the
-// environment assignments `env` ("NAME=value ...", quoted) when given.
-inline RunResult Coverwalk(const std::string& args,
-                           const std::string& env = "") {
+// Runs `<prefix> coverwalk <args>` through /bin/sh (args already
+// shell-quoted as needed); Coverwalk and CoverwalkIn below.
+inline RunResult RunCoverwalkCommand(const std::string& prefix,
+                                     const std::string& args) {
   TempDir dir;
   const std::filesystem::path out = dir.path() / "stdout";
   const std::filesystem::path err = dir.path() / "stderr";
-  const std::string command = (env.empty() ? "" : env + " ") +
+  const std::string command = (prefix.empty() ? "" : prefix + " ") +
                               ShellQuote(COVERWALK_BINARY) + " " + args +
                               " > " + ShellQuote(out.string()) + " 2> " +
                               ShellQuote(err.string());
@@ -62,6 +62,20 @@ inline RunResult Coverwalk(const std::string& args,
   run.out = ReadAll(out);
   run.err = ReadAll(err);
   return run;
+}
+
+// Runs `coverwalk <args>` (args already shell-quoted as needed), with the
+// environment assignments `env` ("NAME=value ...", quoted) when given.
+inline RunResult Coverwalk(const std::string& args,
+                           const std::string& env = "") {
+  return RunCoverwalkCommand(env, args);
+}
+
+// Runs `coverwalk <args>` with `dir` as the working folder, so that relative
+// paths in `args` (and the ones coverwalk records) are relative to it.
+inline RunResult CoverwalkIn(const std::filesystem::path& dir,
+                             const std::string& args) {
+  return RunCoverwalkCommand("cd " + ShellQuote(dir.string()) + " &&", args);
 }
 
 // For failure messages: the exit code and both streams.

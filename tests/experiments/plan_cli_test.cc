@@ -3,8 +3,8 @@
 // folder against the plan contract (plan_command.h): every file, the
 // summary's keys and verdicts, the walk files, the exports, determinism, and
 // that bad input exits 2 without leaving a summary.json.
-#include <gtest/gtest.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -14,14 +14,16 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <random>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "tests/experiments/cli_support.h"
+#include "tests/experiments/json_support.h"
 #include "tests/test_support.h"
 
 namespace {
@@ -34,6 +36,9 @@ using coverwalk::test::ShellQuote;
 using coverwalk::test::SourcePath;
 
 using coverwalk::test::Contains;
+using coverwalk::test::JsonAt;
+using coverwalk::test::JsonKeys;
+using coverwalk::test::ParseJsonOrFail;
 using coverwalk::test::TempDir;
 
 namespace fs = std::filesystem;
@@ -45,41 +50,24 @@ RunResult Plan(const std::string& input, const fs::path& dir,
                    " --no-figures --quiet " + extra);
 }
 
-// The value of a dotted key path in the compact JSON the summary holds,
-// e.g. "exact.verification.verified": each component is searched for as
-// `"name": ` after the previous one (the summary's keys are in contract
-// order, so the first match after a section's key is that section's).
-// Returns the raw token (number, true/false/null, or a quoted string).
+// The value at a dotted key path of the summary's text, e.g.
+// "exact.verification.verified", as compact JSON: a number, true/false/null
+// or a quoted string; "<missing PATH>" when absent.
 std::string JsonField(const std::string& json, const std::string& path) {
-  size_t at = 0;
-  std::istringstream parts(path);
-  std::string part;
-  while (std::getline(parts, part, '.')) {
-    const std::string key = "\"" + part + "\": ";
-    at = json.find(key, at);
-    if (at == std::string::npos) return "<missing " + path + ">";
-    at += key.size();
-  }
-  size_t end = at;
-  if (json[at] == '"') {
-    end = json.find('"', at + 1) + 1;
-  } else {
-    while (end < json.size() && json[end] != ',' && json[end] != '}' &&
-           json[end] != ']') {
-      ++end;
-    }
-  }
-  return json.substr(at, end - at);
+  const nlohmann::ordered_json doc = ParseJsonOrFail(json);
+  const nlohmann::ordered_json* v = JsonAt(doc, path);
+  return v == nullptr ? "<missing " + path + ">" : v->dump();
 }
 
 double JsonNumber(const std::string& json, const std::string& path) {
-  const std::string token = JsonField(json, path);
-  try {
-    return std::stod(token);
-  } catch (...) {
-    ADD_FAILURE() << path << " is not a number: " << token;
+  const nlohmann::ordered_json doc = ParseJsonOrFail(json);
+  const nlohmann::ordered_json* v = JsonAt(doc, path);
+  if (v == nullptr || !v->is_number()) {
+    ADD_FAILURE() << path << " is not a number: "
+                  << (v == nullptr ? "missing" : v->dump());
     return 0.0;
   }
+  return v->get<double>();
 }
 
 // Data lines of a CSV file (all lines but the header).
@@ -141,11 +129,9 @@ TEST(PlanCli, WritesEveryContractFileAndAVerifiedSummary) {
   EXPECT_TRUE(Contains(run.out, "figures skipped: --no-figures")) << run.out;
 
   const std::string json = ReadAll(dir / "summary.json");
-  EXPECT_EQ(json.rfind("{\"format\": \"coverwalk-plan-summary\", "
-                       "\"version\": 1, \"name\": \"cubes\"",
-                       0),
-            0u)
-      << json;
+  EXPECT_EQ(JsonField(json, "format"), "\"coverwalk-plan-summary\"");
+  EXPECT_EQ(JsonField(json, "version"), "1");
+  EXPECT_EQ(JsonField(json, "name"), "\"cubes\"");
   EXPECT_EQ(JsonField(json, "seed"), "1");
   EXPECT_EQ(JsonField(json, "structure.nodes"), "84");
   EXPECT_EQ(JsonField(json, "roadmap.status"), "\"complete\"");
@@ -158,15 +144,11 @@ TEST(PlanCli, WritesEveryContractFileAndAVerifiedSummary) {
   EXPECT_DOUBLE_EQ(JsonNumber(json, "approx.cost"), approx_cost);
   EXPECT_DOUBLE_EQ(JsonNumber(json, "exact.cost"), exact_cost);
   // The keys of the contract, in order.
-  size_t last = 0;
-  for (const char* key :
-       {"\"format\"", "\"version\"", "\"name\"", "\"config\"", "\"seed\"",
-        "\"overrides\"", "\"structure\"", "\"roadmap\"", "\"approx\"",
-        "\"exact\"", "\"comparison\"", "\"seconds\""}) {
-    const size_t at = json.find(key, last);
-    ASSERT_NE(at, std::string::npos) << key << " missing or out of order";
-    last = at;
-  }
+  EXPECT_EQ(JsonKeys(ParseJsonOrFail(json)),
+            (std::vector<std::string>{"format", "version", "name", "config",
+                                      "status", "seed", "overrides",
+                                      "structure", "roadmap", "approx", "exact",
+                                      "comparison", "seconds", "files"}));
 
   // walk.csv is the exact walk: a depot row plus one row per step.
   const long exact_steps =
@@ -346,7 +328,7 @@ TEST(PlanCli, ModeApproxLeavesTheExactModeOut) {
       Plan(SourcePath("configs/cubes.yaml"), dir, "--mode approx");
   ASSERT_EQ(run.exit_code, 0) << Describe(run);
   const std::string json = ReadAll(dir / "summary.json");
-  EXPECT_FALSE(Contains(json, "\"exact\": {")) << json;
+  EXPECT_EQ(JsonField(json, "exact"), "<missing exact>") << json;
   EXPECT_EQ(JsonField(json, "approx.verification.verified"), "true");
   EXPECT_EQ(JsonField(json, "comparison.exact_cost"), "null");
   // walk.csv falls back to the approximate walk.
@@ -577,16 +559,13 @@ std::vector<std::string> FilesUnder(const fs::path& dir) {
 
 // The strings of the summary's "files" array, sorted.
 std::vector<std::string> SummaryFiles(const std::string& json) {
-  std::vector<std::string> files;
-  const size_t begin = json.find("\"files\": [");
-  if (begin == std::string::npos) return files;
-  const size_t end = json.find(']', begin);
-  size_t at = json.find('"', begin + 9);
-  while (at != std::string::npos && at < end) {
-    const size_t close = json.find('"', at + 1);
-    files.push_back(json.substr(at + 1, close - at - 1));
-    at = json.find('"', close + 1);
+  const nlohmann::ordered_json doc = ParseJsonOrFail(json);
+  const nlohmann::ordered_json* list = JsonAt(doc, "files");
+  if (list == nullptr || !list->is_array()) {
+    ADD_FAILURE() << "no \"files\" array in\n" << json;
+    return {};
   }
+  std::vector<std::string> files = list->get<std::vector<std::string>>();
   std::sort(files.begin(), files.end());
   return files;
 }
@@ -714,14 +693,26 @@ TEST(PlanCliFolder, ARunKilledWhileDrawingHasNoSummaryAndTheNextCleansUp) {
   EXPECT_EQ(SummaryFiles(ReadAll(dir / "summary.json")), FilesUnder(dir));
 }
 
-// summary.json with every time replaced by T: the "seconds" object and
-// every number under a key that contains "seconds".
-std::string WithoutTimes(const std::string& json) {
-  std::string s = std::regex_replace(
-      json, std::regex(R"re("seconds": \{[^}]*\})re"), "\"seconds\": T");
-  return std::regex_replace(
-      s, std::regex(R"re("([a-z_0-9]*seconds[a-z_0-9]*)": -?[0-9.eE+-]+)re"),
-      "\"$1\": T");
+// summary.json with every time replaced by "T": every number under a key
+// that contains "seconds" (the "seconds" object's included); `replaced`
+// counts them.
+std::string WithoutTimes(const std::string& json, int* replaced) {
+  std::function<void(nlohmann::ordered_json*, bool)> strip =
+      [&](nlohmann::ordered_json* v, bool time) {
+        if (v->is_object()) {
+          for (auto& [key, value] : v->items()) {
+            strip(&value, time || key.find("seconds") != std::string::npos);
+          }
+        } else if (v->is_array()) {
+          for (nlohmann::ordered_json& e : *v) strip(&e, time);
+        } else if (time && v->is_number()) {
+          *v = "T";
+          ++*replaced;
+        }
+      };
+  nlohmann::ordered_json doc = ParseJsonOrFail(json);
+  strip(&doc, false);
+  return doc.dump(2);
 }
 
 // coverage.csv without its first column (seconds).
@@ -753,8 +744,10 @@ TEST(PlanCli, OneAndTwoThreadsGiveTheSameFolderApartFromTimings) {
     const std::string text_a = ReadAll(a / f);
     const std::string text_b = ReadAll(b / f);
     if (f == "summary.json") {
-      EXPECT_EQ(WithoutTimes(text_a), WithoutTimes(text_b));
-      EXPECT_NE(WithoutTimes(text_a), text_a);  // times were replaced
+      int replaced = 0;
+      EXPECT_EQ(WithoutTimes(text_a, &replaced),
+                WithoutTimes(text_b, &replaced));
+      EXPECT_GT(replaced, 0);  // times were replaced
     } else if (f == "coverage.csv") {
       EXPECT_EQ(WithoutFirstColumn(text_a), WithoutFirstColumn(text_b));
     } else {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "tests/experiments/cli_support.h"
+#include "tests/experiments/json_support.h"
 #include "tests/test_support.h"
 
 namespace {
@@ -26,6 +27,8 @@ using coverwalk::test::ShellQuote;
 using coverwalk::test::SourcePath;
 
 using coverwalk::test::Contains;
+using coverwalk::test::JsonAt;
+using coverwalk::test::ParseJsonOrFail;
 using coverwalk::test::TempDir;
 
 namespace fs = std::filesystem;
@@ -44,43 +47,26 @@ std::vector<std::string> Lines(const std::string& text) {
   return lines;
 }
 
-// The raw JSON text of the value of `key` inside the object that is the
-// value of top-level `block` ("approx", "exact"): a quoted string without its
-// quotes, or a number/literal. The first `key` after the block's own key is
-// taken, which is the block's field for the keys used here (they precede the
-// nested presolve/search objects). Ad hoc: enough for summary.json.
+// The value of `key` in the top-level object `block` ("approx", "exact") of
+// the summary's text: a string's text, or the compact JSON of another value
+// (a number, true/false/null); nullopt when absent.
 std::optional<std::string> JsonField(const std::string& json,
                                      const std::string& block,
                                      const std::string& key) {
-  const size_t block_at = json.find("\"" + block + "\":");
-  if (block_at == std::string::npos) return std::nullopt;
-  size_t at = json.find("\"" + key + "\":", block_at + block.size() + 3);
-  if (at == std::string::npos) return std::nullopt;
-  at = json.find_first_not_of(" ", at + key.size() + 3);
-  if (at == std::string::npos) return std::nullopt;
-  if (json[at] == '"') {
-    const size_t end = json.find('"', at + 1);  // no escapes in our values
-    if (end == std::string::npos) return std::nullopt;
-    return json.substr(at + 1, end - at - 1);
-  }
-  const size_t end = json.find_first_of(",}", at);
-  if (end == std::string::npos) return std::nullopt;
-  return json.substr(at, end - at);
+  const nlohmann::ordered_json doc = ParseJsonOrFail(json);
+  const nlohmann::ordered_json* v = JsonAt(doc, block + "." + key);
+  if (v == nullptr) return std::nullopt;
+  return v->is_string() ? v->get<std::string>() : v->dump();
 }
 
+// The number at `block`.`key`; nullopt when absent or not a number.
 std::optional<double> JsonNumber(const std::string& json,
                                  const std::string& block,
                                  const std::string& key) {
-  const std::optional<std::string> raw = JsonField(json, block, key);
-  if (!raw) return std::nullopt;
-  try {
-    size_t used = 0;
-    const double value = std::stod(*raw, &used);
-    if (used != raw->size()) return std::nullopt;
-    return value;
-  } catch (const std::exception&) {
-    return std::nullopt;
-  }
+  const nlohmann::ordered_json doc = ParseJsonOrFail(json);
+  const nlohmann::ordered_json* v = JsonAt(doc, block + "." + key);
+  if (v == nullptr || !v->is_number()) return std::nullopt;
+  return v->get<double>();
 }
 
 // Config the graph is built from: cubes is the quickest bundled config to
@@ -394,7 +380,8 @@ TEST(SolveCli, ExactModeWithIpoptOnAnInstanceFindsTheHandCheckedOptimum) {
   ASSERT_TRUE(cost.has_value()) << json;
   EXPECT_NEAR(*cost, 4.0, 1e-9) << json;
   EXPECT_EQ(JsonNumber(json, "exact", "steps_in_path"), 3.0) << json;
-  EXPECT_FALSE(Contains(json, "\"approx\":")) << json;
+  const nlohmann::ordered_json doc = ParseJsonOrFail(json);
+  EXPECT_EQ(JsonAt(doc, "approx"), nullptr) << json;
 
   const std::vector<std::string> lines =
       Lines(ReadAll(out + "/walk_exact.csv"));

@@ -4,11 +4,15 @@
 // no bound before one is proven.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "tests/experiments/cli_support.h"
+#include "tests/experiments/json_support.h"
 #include "tests/test_support.h"
 
 namespace {
@@ -16,6 +20,8 @@ namespace {
 using coverwalk::test::Contains;
 using coverwalk::test::Coverwalk;
 using coverwalk::test::Describe;
+using coverwalk::test::JsonAt;
+using coverwalk::test::ParseJsonOrFail;
 using coverwalk::test::ReadAll;
 using coverwalk::test::RunResult;
 using coverwalk::test::ShellQuote;
@@ -25,16 +31,29 @@ using coverwalk::test::TempDir;
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 2;
 
-// The number after "\"key\": " at or after `from` in `json` (ad hoc for
-// summary.json, whose numbers are plain).
-std::optional<double> NumberAfter(const std::string& json,
-                                  const std::string& key, size_t from = 0) {
-  const size_t at = json.find("\"" + key + "\":", from);
-  if (at == std::string::npos) return std::nullopt;
-  std::istringstream in(json.substr(at + key.size() + 3));
-  double v = 0.0;
-  if (!(in >> v)) return std::nullopt;
-  return v;
+// The number at the dotted key path `path` of the summary's text; nullopt
+// when absent or not a number.
+std::optional<double> Number(const std::string& json, const std::string& path) {
+  const nlohmann::ordered_json doc = ParseJsonOrFail(json);
+  const nlohmann::ordered_json* v = JsonAt(doc, path);
+  if (v == nullptr || !v->is_number()) return std::nullopt;
+  return v->get<double>();
+}
+
+// The names of the exact mode's separators, in the summary's order.
+std::vector<std::string> SeparatorNames(const std::string& json) {
+  const nlohmann::ordered_json doc = ParseJsonOrFail(json);
+  std::vector<std::string> names;
+  const nlohmann::ordered_json* list = JsonAt(doc, "exact.search.separators");
+  if (list == nullptr || !list->is_array()) return names;
+  for (const nlohmann::ordered_json& s : *list) {
+    names.push_back(s.value("name", "?"));
+  }
+  return names;
+}
+
+bool Has(const std::vector<std::string>& names, const std::string& name) {
+  return std::find(names.begin(), names.end(), name) != names.end();
 }
 
 // A cubes graph (small: every solve is fast).
@@ -53,21 +72,22 @@ TEST(SolveOptionsCli, SetTurnsASeparatorOffAndTheSummaryListsTheOthers) {
                                  ShellQuote(dir.File("on")) + " --mode exact --quiet");
   ASSERT_EQ(on.exit_code, kExitOk) << Describe(on);
   const std::string json_on = ReadAll(dir.File("on") + "/summary.json");
-  EXPECT_TRUE(Contains(json_on, "\"name\": \"parity\"")) << json_on;
-  EXPECT_TRUE(Contains(json_on, "\"name\": \"connectivity\"")) << json_on;
+  EXPECT_TRUE(Has(SeparatorNames(json_on), "parity")) << json_on;
+  EXPECT_TRUE(Has(SeparatorNames(json_on), "connectivity")) << json_on;
 
   const RunResult off = Coverwalk(
       "solve " + ShellQuote(graph) + " --out " + ShellQuote(dir.File("off")) +
       " --mode exact --quiet --set solver.parity_cuts=false --set solver.cgl_cuts=false");
   ASSERT_EQ(off.exit_code, kExitOk) << Describe(off);
   const std::string json_off = ReadAll(dir.File("off") + "/summary.json");
-  EXPECT_FALSE(Contains(json_off, "\"name\": \"parity\"")) << json_off;
-  EXPECT_FALSE(Contains(json_off, "\"name\": \"cgl\"")) << json_off;
+  EXPECT_FALSE(Has(SeparatorNames(json_off), "parity")) << json_off;
+  EXPECT_FALSE(Has(SeparatorNames(json_off), "cgl")) << json_off;
+  EXPECT_TRUE(Has(SeparatorNames(json_off), "connectivity")) << json_off;
   // Both prove the same optimum.
   EXPECT_TRUE(Contains(on.out, "exact (clp): optimal")) << on.out;
   EXPECT_TRUE(Contains(off.out, "exact (clp): optimal")) << off.out;
-  const std::optional<double> a = NumberAfter(json_on, "cost", json_on.find("\"exact\""));
-  const std::optional<double> b = NumberAfter(json_off, "cost", json_off.find("\"exact\""));
+  const std::optional<double> a = Number(json_on, "exact.cost");
+  const std::optional<double> b = Number(json_off, "exact.cost");
   ASSERT_TRUE(a && b) << json_on << json_off;
   EXPECT_NEAR(*a, *b, 1e-6);
 }
@@ -124,11 +144,11 @@ TEST(SolveOptionsCli, ExactModeOnTheShipSternEndsWithinItsTimeLimit) {
                                   " --mode exact --quiet --time-limit 4");
   ASSERT_EQ(run.exit_code, kExitOk) << Describe(run);
   const std::string json = ReadAll(dir.File("out") + "/summary.json");
-  const size_t exact = json.find("\"exact\"");
-  ASSERT_NE(exact, std::string::npos) << json;
-  const std::optional<double> seconds = NumberAfter(json, "seconds", exact);
-  const std::optional<double> stage = NumberAfter(json, "ip1_stage_seconds", exact);
-  const std::optional<double> search = NumberAfter(json, "search_seconds", exact);
+  const std::optional<double> seconds = Number(json, "exact.seconds");
+  const std::optional<double> stage =
+      Number(json, "exact.time_split.ip1_stage_seconds");
+  const std::optional<double> search =
+      Number(json, "exact.time_split.search_seconds");
   ASSERT_TRUE(seconds && stage && search) << json;
   // Within the limit plus one LP's or heuristic call's overrun (a
   // generous margin on a shared machine).

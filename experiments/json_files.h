@@ -1,0 +1,26 @@
+// The JSON files coverwalk writes (plan's and solve's summary.json, a
+// sweep's sweep.json), through nlohmann-json's ordered_json: objects keep
+// insertion order, so a file's keys come in the order the writer put them.
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+
+namespace coverwalk {
+
+// The text of `value`: pretty-printed with a 2-space indent, keys in
+// insertion order, and a trailing newline. Integers are printed as integers;
+// doubles as the shortest text that parses back to the same double, with a
+// ".0" when integral (so a reader can tell 3.0 from 3); non-finite doubles as
+// null (JSON has no infinity or NaN: readers see "unknown", never a made-up
+// number). Bytes of a string that are not valid UTF-8 are written as U+FFFD
+// (a file name in another encoding must not keep a finished run from writing
+// its summary).
+std::string JsonText(const nlohmann::ordered_json& value);
+
+// WriteFileAtomically(path, JsonText(value)) (result_files.h).
+void WriteJsonAtomically(const std::string& path,
+                         const nlohmann::ordered_json& value);
+
+}  // namespace coverwalk
