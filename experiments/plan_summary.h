@@ -1,6 +1,6 @@
-// Reading what `coverwalk plan` writes: a small JSON reader (objects,
-// arrays, strings, numbers, true/false/null; no extensions) and the typed
-// view of DIR/summary.json that `table` and `sweep` consume.
+// Reading what `coverwalk plan` writes: the typed view of DIR/summary.json
+// that `table` and `sweep` consume (the JSON itself is read by ParseJson,
+// json_files.h).
 //
 // The summary's layout is the plan output contract ("format":
 // "coverwalk-plan-summary", "version": 1; see plan_command.h). summary.json
@@ -11,63 +11,9 @@
 #include <optional>
 #include <string>
 #include <string_view>
-#include <utility>
 #include <vector>
 
 namespace coverwalk {
-
-// One parsed JSON value. Objects keep the file's key order; a repeated key
-// is a parse error (JSON leaves it undefined, and a summary never has one).
-class JsonValue {
- public:
-  enum class Type { kNull, kBool, kNumber, kString, kArray, kObject };
-  using Member = std::pair<std::string, JsonValue>;
-
-  JsonValue() = default;  // null
-  static JsonValue Bool(bool value);
-  static JsonValue Number(double value);
-  static JsonValue String(std::string value);
-  static JsonValue Array(std::vector<JsonValue> elements);
-  static JsonValue Object(std::vector<Member> members);
-
-  Type type() const { return type_; }
-  bool is_null() const { return type_ == Type::kNull; }
-  bool is_bool() const { return type_ == Type::kBool; }
-  bool is_number() const { return type_ == Type::kNumber; }
-  bool is_string() const { return type_ == Type::kString; }
-  bool is_array() const { return type_ == Type::kArray; }
-  bool is_object() const { return type_ == Type::kObject; }
-
-  // The value; CW_CHECK that the type matches.
-  bool AsBool() const;
-  double AsNumber() const;
-  const std::string& AsString() const;
-  const std::vector<JsonValue>& AsArray() const;
-  const std::vector<Member>& AsObject() const;
-
-  // The member `key` of an object; nullptr when absent or not an object.
-  const JsonValue* Find(std::string_view key) const;
-
- private:
-  Type type_ = Type::kNull;
-  bool bool_ = false;
-  double number_ = 0.0;
-  std::string string_;
-  std::vector<JsonValue> array_;
-  std::vector<Member> object_;
-};
-
-// "null", "bool", "number", ... for messages.
-const char* JsonTypeName(JsonValue::Type type);
-
-// Parses one JSON document (RFC 8259; surrounding whitespace allowed).
-// InputError "<source_name>: line L, column C: <what was found, what was
-// expected>" for malformed text.
-JsonValue ParseJson(std::string_view text, const std::string& source_name);
-
-// ParseJson of a file's contents; InputError "<path>: cannot open ..." when
-// it cannot be read.
-JsonValue ReadJsonFile(const std::string& path);
 
 // One solve mode of a plan run ("approx" or "exact" in summary.json).
 // Nullable figures are nullopt when the summary has null.

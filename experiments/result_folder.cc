@@ -10,7 +10,7 @@
 #include <utility>
 
 #include "core/errors.h"
-#include "experiments/plan_summary.h"
+#include "experiments/json_files.h"
 #include "experiments/plot_command.h"
 #include "experiments/result_files.h"
 
@@ -77,25 +77,27 @@ std::vector<std::string> ListFiles(const fs::path& dir) {
 
 // The files a plan summary lists; false when `path` is not a plan summary.
 bool SummaryFileList(const fs::path& path, std::set<std::string>* files) {
-  JsonValue root;
+  nlohmann::ordered_json root;
   try {
     root = ReadJsonFile(path.string());
   } catch (const InputError&) {
     return false;
   }
-  const JsonValue* format = root.Find("format");
-  if (format == nullptr || !format->is_string() ||
-      format->AsString() != "coverwalk-plan-summary") {
+  // find() on a document that is not an object finds nothing.
+  const auto format = root.find("format");
+  if (format == root.end() || *format != "coverwalk-plan-summary") {
     return false;
   }
-  const JsonValue* list = root.Find("files");
-  if (list == nullptr) {
+  const auto list = root.find("files");
+  if (list == root.end()) {
     files->insert(std::begin(kLegacyPlanFiles), std::end(kLegacyPlanFiles));
     return true;
   }
   if (!list->is_array()) return false;
-  for (const JsonValue& f : list->AsArray()) {
-    if (f.is_string() && IsInside(f.AsString())) files->insert(f.AsString());
+  for (const nlohmann::ordered_json& f : *list) {
+    if (f.is_string() && IsInside(f.get<std::string>())) {
+      files->insert(f.get<std::string>());
+    }
   }
   return true;
 }

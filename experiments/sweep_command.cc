@@ -139,40 +139,46 @@ nlohmann::ordered_json SweepJson(const SweepSpec& spec,
   return j;
 }
 
-std::vector<std::string> StringArray(const JsonValue* v) {
+// The strings of the array object[key] ("?" for an element that is not a
+// string); none when it is absent or not an array.
+std::vector<std::string> StringArray(const nlohmann::ordered_json& object,
+                                     const char* key) {
   std::vector<std::string> out;
-  if (v == nullptr || !v->is_array()) return out;
-  for (const JsonValue& e : v->AsArray()) {
-    out.push_back(e.is_string() ? e.AsString() : "?");
+  const auto v = object.find(key);
+  if (v == object.end() || !v->is_array()) return out;
+  for (const nlohmann::ordered_json& e : *v) {
+    out.push_back(e.is_string() ? e.get<std::string>() : "?");
   }
   return out;
 }
 
+// object[key] when it is a string, else "?".
+std::string StringOr(const nlohmann::ordered_json& object, const char* key) {
+  const auto v = object.find(key);
+  return v != object.end() && v->is_string() ? v->get<std::string>() : "?";
+}
+
 // The first difference between the recorded sweep and `spec`; empty when
 // they describe the same cells.
-std::string SweepChange(const JsonValue& recorded, const SweepSpec& spec) {
-  const JsonValue* config = recorded.Find("config");
-  const std::string old_config =
-      config != nullptr && config->is_string() ? config->AsString() : "?";
+std::string SweepChange(const nlohmann::ordered_json& recorded,
+                        const SweepSpec& spec) {
+  const std::string old_config = StringOr(recorded, "config");
   if (old_config != spec.config) {
     return "config was '" + old_config + "', now '" + spec.config + "'";
   }
-  const std::vector<std::string> old_args =
-      StringArray(recorded.Find("plan_args"));
+  const std::vector<std::string> old_args = StringArray(recorded, "plan_args");
   if (old_args != spec.plan_args) {
     return "plan_args were " + JoinList(old_args) + ", now " +
            JoinList(spec.plan_args);
   }
   std::vector<std::string> old_keys;
   std::map<std::string, std::vector<std::string>> old_values;
-  if (const JsonValue* ps = recorded.Find("parameters");
-      ps != nullptr && ps->is_array()) {
-    for (const JsonValue& p : ps->AsArray()) {
-      const JsonValue* key = p.Find("key");
-      const std::string k =
-          key != nullptr && key->is_string() ? key->AsString() : "?";
+  if (const auto ps = recorded.find("parameters");
+      ps != recorded.end() && ps->is_array()) {
+    for (const nlohmann::ordered_json& p : *ps) {
+      const std::string k = StringOr(p, "key");
       old_keys.push_back(k);
-      old_values[k] = StringArray(p.Find("values"));
+      old_values[k] = StringArray(p, "values");
     }
   }
   std::vector<std::string> new_keys;
@@ -195,10 +201,10 @@ std::string SweepChange(const JsonValue& recorded, const SweepSpec& spec) {
 void CheckSweepRecord(const std::string& dir, const SweepSpec& spec,
                       const std::string& remedy) {
   const std::string path = (fs::path(dir) / "sweep.json").string();
-  const JsonValue recorded = ReadJsonFile(path);
-  const JsonValue* format = recorded.Find("format");
-  if (format == nullptr || !format->is_string() ||
-      format->AsString() != kSweepFormat) {
+  const nlohmann::ordered_json recorded = ReadJsonFile(path);
+  // find() on a document that is not an object finds nothing.
+  const auto format = recorded.find("format");
+  if (format == recorded.end() || *format != kSweepFormat) {
     throw InputError(path + ": not a sweep record (\"format\" is not \"" +
                      std::string(kSweepFormat) + "\")");
   }

@@ -1,5 +1,5 @@
 // The reports built from plan runs: the summary.json reader, `coverwalk
-// table` on hand-written summaries, and `coverwalk sweep` (cell order,
+// table` on summaries made up here, and `coverwalk sweep` (cell order,
 // validation before running and at --list, reports from the cells' files, a
 // failing cell, shard folders merged, children that die with the sweep,
 // resume after SIGKILL, shards + merge). The end-to-end sweep tests run the
@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <map>
 #include <optional>
 #include <sstream>
@@ -23,6 +24,7 @@
 #include <thread>
 #include <vector>
 
+#include "experiments/json_files.h"
 #include "experiments/plan_summary.h"
 #include "experiments/sweep_command.h"
 #include "experiments/table_command.h"
@@ -63,8 +65,8 @@ struct FakeRun {
   int triangles = 960;
   int graph_nodes = 30;
   int graph_edges = 200;
-  std::string t95 = "0.5";
-  std::string t100 = "1.5";
+  std::optional<double> t95 = 0.5;  // nullopt: null (never reached)
+  std::optional<double> t100 = 1.5;
   double approx_cost = 100;
   double exact_cost = 90;
   double exact_gap = 0;
@@ -74,42 +76,57 @@ struct FakeRun {
   std::vector<std::string> overrides;  // "key=value", as plan's --set
 };
 
+nlohmann::ordered_json SummaryDocument(const FakeRun& r) {
+  using Json = nlohmann::ordered_json;
+  auto number_or_null = [](std::optional<double> v) {
+    return v ? Json(*v) : Json(nullptr);
+  };
+  Json j;
+  j["format"] = "coverwalk-plan-summary";
+  j["version"] = 1;
+  j["name"] = r.name;
+  j["config"] = "configs/" + r.name + ".yaml";
+  j["seed"] = r.seed;
+  j["overrides"] = r.overrides;
+  j["structure"] = {
+      {"nodes", r.nodes}, {"triangles", r.triangles}, {"parts", 1}};
+  j["roadmap"] = {{"status", "complete"},
+                  {"graph_nodes", r.graph_nodes},
+                  {"graph_edges", r.graph_edges},
+                  {"arcs", 2 * r.graph_edges},
+                  {"seconds_to_95", number_or_null(r.t95)},
+                  {"seconds_to_100", number_or_null(r.t100)},
+                  {"seconds", 2.0},
+                  {"coverage", 1.0},
+                  {"unobservable", Json::array()},
+                  {"samples", 50},
+                  {"view_searches", 3}};
+  j["approx"] = {
+      {"mode", "approx"},
+      {"status", "optimal"},
+      {"cost", r.approx_cost},
+      {"gap", 0.0},
+      {"steps_in_subtours", r.steps_sub},
+      {"steps_in_path", r.steps_path},
+      {"seconds", 0.5},
+      {"presolve", {{"seconds", 0.1}}},
+      {"search", {{"seconds", 0.3}}},
+      {"verification", {{"verified", true}, {"problems", Json::array()}}}};
+  j["exact"] = {{"mode", "exact"},      {"status", "optimal"},
+                {"cost", r.exact_cost}, {"gap", r.exact_gap},
+                {"steps_in_path", 30},  {"seconds", 1.25}};
+  j["comparison"] = {{"approx_cost", r.approx_cost},
+                     {"exact_cost", r.exact_cost},
+                     {"exact_bound", r.exact_cost},
+                     {"exact_gap", r.exact_gap},
+                     {"saving", 1 - r.exact_cost / r.approx_cost}};
+  j["seconds"] = {{"scene", 0.1},  {"roadmap", 2.0}, {"approx", 0.5},
+                  {"exact", 1.25}, {"verify", 0.1},  {"total", r.total}};
+  return j;
+}
+
 std::string SummaryJson(const FakeRun& r) {
-  std::ostringstream j;
-  j << "{\n  \"format\": \"coverwalk-plan-summary\", \"version\": 1,\n"
-    << "  \"name\": \"" << r.name << "\", \"config\": \"configs/" << r.name
-    << ".yaml\", \"seed\": " << r.seed << ", \"overrides\": [";
-  for (size_t i = 0; i < r.overrides.size(); ++i) {
-    j << (i > 0 ? ", " : "") << "\"" << r.overrides[i] << "\"";
-  }
-  j << "],\n"
-    << "  \"structure\": {\"nodes\": " << r.nodes
-    << ", \"triangles\": " << r.triangles << ", \"parts\": 1},\n"
-    << "  \"roadmap\": {\"status\": \"complete\", \"graph_nodes\": "
-    << r.graph_nodes << ", \"graph_edges\": " << r.graph_edges
-    << ", \"arcs\": " << 2 * r.graph_edges << ", \"seconds_to_95\": " << r.t95
-    << ", \"seconds_to_100\": " << r.t100
-    << ", \"seconds\": 2, \"coverage\": 1, \"unobservable\": [], "
-       "\"samples\": 50, \"view_searches\": 3},\n"
-    << "  \"approx\": {\"mode\": \"approx\", \"status\": \"optimal\", "
-       "\"cost\": "
-    << r.approx_cost << ", \"gap\": 0, \"steps_in_subtours\": " << r.steps_sub
-    << ", \"steps_in_path\": " << r.steps_path
-    << ", \"seconds\": 0.5, \"presolve\": {\"seconds\": 0.1}, \"search\": "
-       "{\"seconds\": 0.3}, \"verification\": {\"verified\": true, "
-       "\"problems\": []}},\n"
-    << "  \"exact\": {\"mode\": \"exact\", \"status\": \"optimal\", \"cost\": "
-    << r.exact_cost << ", \"gap\": " << r.exact_gap
-    << ", \"steps_in_path\": 30, \"seconds\": 1.25},\n"
-    << "  \"comparison\": {\"approx_cost\": " << r.approx_cost
-    << ", \"exact_cost\": " << r.exact_cost
-    << ", \"exact_bound\": " << r.exact_cost
-    << ", \"exact_gap\": " << r.exact_gap
-    << ", \"saving\": " << 1 - r.exact_cost / r.approx_cost << "},\n"
-    << "  \"seconds\": {\"scene\": 0.1, \"roadmap\": 2, \"approx\": 0.5, "
-       "\"exact\": 1.25, \"verify\": 0.1, \"total\": "
-    << r.total << "}\n}\n";
-  return j.str();
+  return JsonText(SummaryDocument(r));
 }
 
 // The CSV row of `csv` whose first fields are `prefix` (e.g.
@@ -186,52 +203,12 @@ std::string WriteSweep(const TempDir& dir, const std::string& parameters,
                              "plan_args: [--no-figures, --quiet]\n");
 }
 
-// ------------------------------------------------------------- JSON reader
-
-TEST(JsonReader, ParsesEveryKindOfValueInOrder) {
-  const JsonValue v = ParseJson(
-      R"( {"a": [1, -2.5e1, true, false, null], "s": "x\"\u00e9\ud83d\ude00",)"
-      R"( "o": {}} )",
-      "test");
-  ASSERT_TRUE(v.is_object());
-  ASSERT_EQ(v.AsObject().size(), 3u);
-  EXPECT_EQ(v.AsObject()[0].first, "a");
-  const std::vector<JsonValue>& a = v.Find("a")->AsArray();
-  ASSERT_EQ(a.size(), 5u);
-  EXPECT_EQ(a[0].AsNumber(), 1.0);
-  EXPECT_EQ(a[1].AsNumber(), -25.0);
-  EXPECT_TRUE(a[2].AsBool());
-  EXPECT_FALSE(a[3].AsBool());
-  EXPECT_TRUE(a[4].is_null());
-  EXPECT_EQ(v.Find("s")->AsString(), "x\"\xc3\xa9\xf0\x9f\x98\x80");
-  EXPECT_TRUE(v.Find("o")->is_object());
-  EXPECT_EQ(v.Find("missing"), nullptr);
-}
-
-TEST(JsonReader, ErrorsNameTheSourceLineAndColumn) {
-  EXPECT_TRUE(
-      Contains(ErrorOf([] { ParseJson("{\n  \"a\": 1,\n  }", "f.json"); }),
-               "f.json: line 3, column 3: expected a string key"));
-  EXPECT_TRUE(Contains(ErrorOf([] { ParseJson("[1, 2", "f.json"); }),
-                       "f.json: line 1, column 6"));
-  EXPECT_TRUE(Contains(ErrorOf([] { ParseJson("{\"a\": 01}", "f.json"); }),
-                       "leading zero"));
-  EXPECT_TRUE(Contains(ErrorOf([] { ParseJson("{\"a\": 1, \"a\": 2}", "f"); }),
-                       "appears twice"));
-  EXPECT_TRUE(
-      Contains(ErrorOf([] { ParseJson("[1] x", "f"); }), "after the value"));
-  EXPECT_TRUE(Contains(ErrorOf([] { ParseJson("\"abc", "f"); }),
-                       "unterminated string"));
-  EXPECT_TRUE(Contains(ErrorOf([] { ParseJson("nul", "f"); }),
-                       "expected a JSON value"));
-}
-
 // ------------------------------------------------------------ plan summary
 
 TEST(PlanSummary, ReadsAFolderOrItsSummaryFile) {
   TempDir dir;
   FakeRun r;
-  r.t100 = "null";
+  r.t100 = std::nullopt;
   dir.Write("run/summary.json", SummaryJson(r));
   for (const std::string& path :
        {dir.File("run"), dir.File("run/summary.json")}) {
@@ -268,16 +245,50 @@ TEST(PlanSummary, ErrorsNameThePathAndWhatIsWrong) {
   const std::string broken = dir.Write("broken.json", "{\"format\": ");
   EXPECT_TRUE(Contains(ErrorOf([&] { ReadPlanSummary(broken); }),
                        broken + ": line 1, column 12"));
-  std::string text = SummaryJson(FakeRun{});
-  text.replace(text.find("\"graph_nodes\""), 13, "\"graph_nodez\"");
-  const std::string missing = dir.Write("missing.json", text);
+  nlohmann::ordered_json no_nodes = SummaryDocument(FakeRun{});
+  no_nodes["roadmap"].erase("graph_nodes");
+  const std::string missing = dir.Write("missing.json", JsonText(no_nodes));
   EXPECT_TRUE(Contains(ErrorOf([&] { ReadPlanSummary(missing); }),
                        missing + ": roadmap.graph_nodes: missing key"));
-  std::string v2 = SummaryJson(FakeRun{});
-  v2.replace(v2.find("\"version\": 1"), 12, "\"version\": 2");
-  const std::string version = dir.Write("v2.json", v2);
+  nlohmann::ordered_json v2 = SummaryDocument(FakeRun{});
+  v2["version"] = 2;
+  const std::string version = dir.Write("v2.json", JsonText(v2));
   EXPECT_TRUE(Contains(ErrorOf([&] { ReadPlanSummary(version); }),
                        "version 2 is not supported"));
+}
+
+TEST(PlanSummary, WrongTypesAreErrorsNamingTheKeyPathAndTheTypes) {
+  auto error = [](const std::function<void(nlohmann::ordered_json*)>& change) {
+    nlohmann::ordered_json doc = SummaryDocument(FakeRun{});
+    change(&doc);
+    return ErrorOf([&] { ParsePlanSummary(JsonText(doc), "s.json"); });
+  };
+  EXPECT_EQ(error([](auto* d) { (*d)["roadmap"]["graph_nodes"] = "30"; }),
+            "s.json: roadmap.graph_nodes: expected a number, got a string");
+  EXPECT_EQ(error([](auto* d) { (*d)["roadmap"]["arcs"] = true; }),
+            "s.json: roadmap.arcs: expected a number or null, got a bool");
+  EXPECT_EQ(
+      error([](auto* d) { (*d)["approx"]["verification"]["verified"] = 1; }),
+      "s.json: approx.verification.verified: expected true, false or "
+      "null, got a number");
+  EXPECT_EQ(
+      error([](auto* d) { (*d)["exact"] = nlohmann::ordered_json::array(); }),
+      "s.json: exact: expected an object, got an array");
+  EXPECT_EQ(error([](auto* d) {
+              (*d)["overrides"] = {"planner.k=5", 5};
+            }),
+            "s.json: overrides: expected an array of strings");
+  EXPECT_EQ(error([](auto* d) { (*d)["seed"] = 1.5; }),
+            "s.json: seed: expected a non-negative integer");
+  EXPECT_EQ(error([](auto* d) { (*d)["format"] = 1; }),
+            "s.json: not a plan summary (\"format\" is a number, expected "
+            "\"coverwalk-plan-summary\")");
+  // A key written twice is a JSON error, placed.
+  std::string text = SummaryJson(FakeRun{});
+  text.insert(text.find("\"seed\""), "\"seed\": 2,\n  ");
+  EXPECT_TRUE(Contains(ErrorOf([&] { ParsePlanSummary(text, "s.json"); }),
+                       "s.json: line 7, column 3: key \"seed\" appears twice"))
+      << text;
 }
 
 TEST(PlanSummary, MedianIsTheMiddleOrTheMeanOfTheTwoMiddles) {
@@ -297,7 +308,7 @@ TEST(PlanSummary, MedianIsTheMiddleOrTheMeanOfTheTwoMiddles) {
 std::vector<PlanSummary> TableRuns() {
   std::vector<PlanSummary> runs;
   const int graph_nodes[] = {40, 30, 34};
-  const char* t100[] = {"1.0", "null", "3.0"};
+  const std::optional<double> t100[] = {1.0, std::nullopt, 3.0};
   for (int k = 0; k < 3; ++k) {
     FakeRun r;
     r.seed = k + 1;
