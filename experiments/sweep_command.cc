@@ -31,6 +31,7 @@
 #include "core/interrupt.h"
 #include "experiments/config_reader.h"
 #include "experiments/experiment_config.h"
+#include "experiments/json_files.h"
 #include "experiments/plan_summary.h"
 #include "experiments/result_files.h"
 
@@ -112,76 +113,72 @@ std::string Now() {
 
 // ---------------------------------------------------------------- sweep.json
 
-std::string SweepJson(const SweepSpec& spec,
-                      const std::vector<SweepCell>& cells) {
-  JsonWriter j;
-  j.BeginObject();
-  j.Field("format", kSweepFormat);
-  j.Field("version", int64_t{1});
-  j.Field("sweep_file", fs::absolute(spec.path).lexically_normal().string());
-  j.Field("config", spec.config);
-  j.Field("config_path", spec.config_path);
-  j.Key("plan_args").BeginArray();
-  for (const std::string& a : spec.plan_args) j.String(a);
-  j.EndArray();
-  j.Key("parameters").BeginArray();
+nlohmann::ordered_json SweepJson(const SweepSpec& spec,
+                                 const std::vector<SweepCell>& cells) {
+  nlohmann::ordered_json j;
+  j["format"] = kSweepFormat;
+  j["version"] = int64_t{1};
+  j["sweep_file"] = fs::absolute(spec.path).lexically_normal().string();
+  j["config"] = spec.config;
+  j["config_path"] = spec.config_path;
+  j["plan_args"] = spec.plan_args;
+  nlohmann::ordered_json parameters = nlohmann::ordered_json::array();
   for (const SweepParameter& p : spec.parameters) {
-    j.BeginObject();
-    j.Field("key", p.key);
-    j.Key("values").BeginArray();
-    for (const std::string& v : p.values) j.String(v);
-    j.EndArray();
-    j.EndObject();
+    parameters.push_back({{"key", p.key}, {"values", p.values}});
   }
-  j.EndArray();
-  j.Key("cells").BeginArray();
+  j["parameters"] = std::move(parameters);
+  nlohmann::ordered_json cell_list = nlohmann::ordered_json::array();
   for (const SweepCell& c : cells) {
-    j.BeginObject();
-    j.Field("id", c.id);
-    j.Key("overrides").BeginArray();
-    for (const auto& [key, value] : c.assignment) j.String(key + "=" + value);
-    j.EndArray();
-    j.EndObject();
+    std::vector<std::string> overrides;
+    for (const auto& [key, value] : c.assignment) {
+      overrides.push_back(key + "=" + value);
+    }
+    cell_list.push_back({{"id", c.id}, {"overrides", overrides}});
   }
-  j.EndArray();
-  j.EndObject();
-  return j.Finish() + "\n";
+  j["cells"] = std::move(cell_list);
+  return j;
 }
 
-std::vector<std::string> StringArray(const JsonValue* v) {
+// The strings of the array object[key] ("?" for an element that is not a
+// string); none when it is absent or not an array.
+std::vector<std::string> StringArray(const nlohmann::ordered_json& object,
+                                     const char* key) {
   std::vector<std::string> out;
-  if (v == nullptr || !v->is_array()) return out;
-  for (const JsonValue& e : v->AsArray()) {
-    out.push_back(e.is_string() ? e.AsString() : "?");
+  const auto v = object.find(key);
+  if (v == object.end() || !v->is_array()) return out;
+  for (const nlohmann::ordered_json& e : *v) {
+    out.push_back(e.is_string() ? e.get<std::string>() : "?");
   }
   return out;
 }
 
+// object[key] when it is a string, else "?".
+std::string StringOr(const nlohmann::ordered_json& object, const char* key) {
+  const auto v = object.find(key);
+  return v != object.end() && v->is_string() ? v->get<std::string>() : "?";
+}
+
 // The first difference between the recorded sweep and `spec`; empty when
 // they describe the same cells.
-std::string SweepChange(const JsonValue& recorded, const SweepSpec& spec) {
-  const JsonValue* config = recorded.Find("config");
-  const std::string old_config =
-      config != nullptr && config->is_string() ? config->AsString() : "?";
+std::string SweepChange(const nlohmann::ordered_json& recorded,
+                        const SweepSpec& spec) {
+  const std::string old_config = StringOr(recorded, "config");
   if (old_config != spec.config) {
     return "config was '" + old_config + "', now '" + spec.config + "'";
   }
-  const std::vector<std::string> old_args =
-      StringArray(recorded.Find("plan_args"));
+  const std::vector<std::string> old_args = StringArray(recorded, "plan_args");
   if (old_args != spec.plan_args) {
     return "plan_args were " + JoinList(old_args) + ", now " +
            JoinList(spec.plan_args);
   }
   std::vector<std::string> old_keys;
   std::map<std::string, std::vector<std::string>> old_values;
-  if (const JsonValue* ps = recorded.Find("parameters");
-      ps != nullptr && ps->is_array()) {
-    for (const JsonValue& p : ps->AsArray()) {
-      const JsonValue* key = p.Find("key");
-      const std::string k =
-          key != nullptr && key->is_string() ? key->AsString() : "?";
+  if (const auto ps = recorded.find("parameters");
+      ps != recorded.end() && ps->is_array()) {
+    for (const nlohmann::ordered_json& p : *ps) {
+      const std::string k = StringOr(p, "key");
       old_keys.push_back(k);
-      old_values[k] = StringArray(p.Find("values"));
+      old_values[k] = StringArray(p, "values");
     }
   }
   std::vector<std::string> new_keys;
@@ -204,10 +201,10 @@ std::string SweepChange(const JsonValue& recorded, const SweepSpec& spec) {
 void CheckSweepRecord(const std::string& dir, const SweepSpec& spec,
                       const std::string& remedy) {
   const std::string path = (fs::path(dir) / "sweep.json").string();
-  const JsonValue recorded = ReadJsonFile(path);
-  const JsonValue* format = recorded.Find("format");
-  if (format == nullptr || !format->is_string() ||
-      format->AsString() != kSweepFormat) {
+  const nlohmann::ordered_json recorded = ReadJsonFile(path);
+  // find() on a document that is not an object finds nothing.
+  const auto format = recorded.find("format");
+  if (format == recorded.end() || *format != kSweepFormat) {
     throw InputError(path + ": not a sweep record (\"format\" is not \"" +
                      std::string(kSweepFormat) + "\")");
   }
@@ -229,7 +226,7 @@ void RecordOrCheckSweep(const std::string& out, const SweepSpec& spec,
     return;
   }
   EnsureDirectory(out);
-  WriteFileAtomically(path, SweepJson(spec, cells));
+  WriteJsonAtomically(path, SweepJson(spec, cells));
 }
 
 // ------------------------------------------------------------------ running
