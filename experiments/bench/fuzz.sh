@@ -18,13 +18,22 @@
 # -timeout=10 s per input. Leaks inside assimp are suppressed
 # (tests/sanitizers/lsan.supp says why, with a test). Harnesses run COVERWALK_FUZZ_JOBS at a time
 # (default 2: the machines have 2 cores); COVERWALK_FUZZ_ONLY="h1 h2" runs
-# only the harnesses named. Exit status 1 when any harness
+# only the harnesses named; COVERWALK_FUZZ_SEED=N fixes libFuzzer's random
+# seed (-seed=N; default: a new one each run), so that a run on the same
+# corpus tries the same inputs in the same order (CI uses 1). Exit status 1 when any harness
 # found a crash, leak, hang or out-of-memory input, 2 when nothing is built.
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 seconds=${1:-60}
 build=${2:-build-fuzz}
 jobs=${COVERWALK_FUZZ_JOBS:-2}
+seed_flag=()
+if [ -n "${COVERWALK_FUZZ_SEED:-}" ]; then
+  [[ $COVERWALK_FUZZ_SEED =~ ^[0-9]+$ && $COVERWALK_FUZZ_SEED -gt 0 ]] || {
+    echo "error: COVERWALK_FUZZ_SEED must be a positive integer," \
+         "got '$COVERWALK_FUZZ_SEED'" >&2; exit 2; }
+  seed_flag=(-seed="$COVERWALK_FUZZ_SEED")
+fi
 [[ $seconds =~ ^[0-9]+$ && $seconds -gt 0 ]] || {
   echo "error: seconds must be a positive integer, got '$seconds'" >&2; exit 2; }
 
@@ -64,6 +73,7 @@ run() {
     "$build/tests/fuzz/$h" "$fuzz/corpus/$h" "$fuzz/seeds/$h" \
       -max_total_time="$seconds" -print_final_stats=1 -max_len="$max_len" \
       -rss_limit_mb=2048 -timeout=10 -artifact_prefix="$fuzz/artifacts/$h/" \
+      "${seed_flag[@]}" \
       >"$fuzz/logs/$h.log" 2>&1 || true
   end=$(date +%s.%N)
   awk -v s="$start" -v e="$end" 'BEGIN { printf "%.1f\n", e - s }' \

@@ -23,12 +23,36 @@ using coverwalk::test::ShellQuote;
 using coverwalk::test::SourcePath;
 using coverwalk::test::TempDir;
 
+// AddressSanitizer reserves terabytes of shadow address space when a
+// process starts, which `ulimit -v` forbids (the process aborts before
+// main), so the sanitize preset skips these; the normal suite runs them.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kUnderAddressSanitizer = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kUnderAddressSanitizer = true;
+#else
+constexpr bool kUnderAddressSanitizer = false;
+#endif
+#else
+constexpr bool kUnderAddressSanitizer = false;
+#endif
+
+class ResourceBounds : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (kUnderAddressSanitizer) {
+      GTEST_SKIP() << "ulimit -v cannot hold AddressSanitizer's shadow memory";
+    }
+  }
+};
+
 // `coverwalk <args>` with 4 GiB of address space.
 RunResult UnderUlimit(const std::string& args) {
   return Coverwalk(args, "ulimit -v 4194304 &&");
 }
 
-TEST(ResourceBounds, InstanceDeclaringABillionNodesIsRefusedByItsEstimate) {
+TEST_F(ResourceBounds, InstanceDeclaringABillionNodesIsRefusedByItsEstimate) {
   TempDir tmp;
   const std::string path = tmp.Write(
       "huge.txt",
@@ -42,7 +66,7 @@ TEST(ResourceBounds, InstanceDeclaringABillionNodesIsRefusedByItsEstimate) {
       << run.err;
 }
 
-TEST(ResourceBounds, SpacingThatWouldPlaceTooManyNodesIsRefused) {
+TEST_F(ResourceBounds, SpacingThatWouldPlaceTooManyNodesIsRefused) {
   TempDir tmp;
   // The 5 m sphere at 2 mm: about 9 * 10^7 nodes.
   const RunResult run = UnderUlimit(
@@ -56,7 +80,7 @@ TEST(ResourceBounds, SpacingThatWouldPlaceTooManyNodesIsRefused) {
   EXPECT_FALSE(std::filesystem::exists(tmp.File("out")));
 }
 
-TEST(ResourceBounds, InstanceDeclaringABillionTargetsIsRefused) {
+TEST_F(ResourceBounds, InstanceDeclaringABillionTargetsIsRefused) {
   TempDir tmp;
   const std::string path = tmp.Write(
       "targets.txt",
@@ -67,7 +91,7 @@ TEST(ResourceBounds, InstanceDeclaringABillionTargetsIsRefused) {
   EXPECT_TRUE(Contains(run.err, "1000000000 targets (~59.6 GiB)")) << run.err;
 }
 
-TEST(ResourceBounds, GraphFileDeclaringABillionTargetsIsRefused) {
+TEST_F(ResourceBounds, GraphFileDeclaringABillionTargetsIsRefused) {
   // A valid .cwg of two nodes and one arc whose num_targets is 10^9 (its
   // arrays are small: the targets' arrays would come later, in the solver).
   TempDir tmp;
