@@ -57,6 +57,8 @@ coverwalk_add_fuzzer(coverage_graph_fuzzer coverage_graph_fuzzer.cc)
 coverwalk_add_fuzzer(experiment_config_fuzzer experiment_config_fuzzer.cc
   REPLAY ${PROJECT_SOURCE_DIR}/configs)
 coverwalk_add_fuzzer(walk_csv_fuzzer walk_csv_fuzzer.cc)
+coverwalk_add_fuzzer(plan_summary_fuzzer plan_summary_fuzzer.cc
+  REPLAY ${data}/json_reference)
 coverwalk_add_fuzzer(mesh_stl_fuzzer mesh_fuzzer.cc
   DEFINITIONS COVERWALK_FUZZ_MESH_EXTENSION=".stl"
   REPLAY ${data}/cube_ascii.stl ${data}/dirty_cube_ascii.stl ${data}/empty.stl

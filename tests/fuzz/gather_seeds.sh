@@ -42,6 +42,7 @@ for h in "$src"/tests/fuzz/seeds/* "$src"/tests/data/regressions/*; do
   copy "$name" "$max" "$h"/*
 done
 copy experiment_config_fuzzer $text "$src"/configs/*.yaml
+copy plan_summary_fuzzer $text "$src"/tests/data/json_reference/*.json
 copy mesh_stl_fuzzer $binary "$src"/tests/data/*.stl "$shared"/meshes/*.stl
 copy mesh_obj_fuzzer $binary "$src"/tests/data/*.obj "$shared"/meshes/*.obj
 copy mesh_ply_fuzzer $binary "$src"/tests/data/*.ply "$shared"/meshes/*.ply
