@@ -135,13 +135,16 @@ endif()
 add_subdirectory(fuzz)
 
 # sanitizers: the suppression files' rules, and for each entry a test that
-# shows the report in the dependency alone (the probe links assimp, not
-# coverwalk).
+# shows the report in the dependency alone (each probe links one dependency,
+# not coverwalk). PARALLEL: the tsan preset runs it too.
 add_executable(assimp_stl_leak_probe sanitizers/assimp_stl_leak_probe.cc)
 target_link_libraries(assimp_stl_leak_probe PRIVATE assimp::assimp coverwalk_warnings)
-coverwalk_add_test(sanitizer_suppressions_test sanitizers/sanitizer_suppressions_test.cc)
+add_executable(embree_commit_race_probe sanitizers/embree_commit_race_probe.cc)
+target_link_libraries(embree_commit_race_probe PRIVATE embree coverwalk_warnings)
+coverwalk_add_test(sanitizer_suppressions_test PARALLEL sanitizers/sanitizer_suppressions_test.cc)
 if(TARGET sanitizer_suppressions_test)
   target_compile_definitions(sanitizer_suppressions_test PRIVATE
-    ASSIMP_STL_LEAK_PROBE="$<TARGET_FILE:assimp_stl_leak_probe>")
-  add_dependencies(sanitizer_suppressions_test assimp_stl_leak_probe)
+    ASSIMP_STL_LEAK_PROBE="$<TARGET_FILE:assimp_stl_leak_probe>"
+    EMBREE_COMMIT_RACE_PROBE="$<TARGET_FILE:embree_commit_race_probe>")
+  add_dependencies(sanitizer_suppressions_test assimp_stl_leak_probe embree_commit_race_probe)
 endif()

@@ -138,5 +138,41 @@ TEST(AssimpStlImporter, LeaksTheMeshAndNodeOfATruncatedAsciiSolid) {
 #endif
 }
 
+// tsan.supp, race:libembree3.so.
+TEST(EmbreeSceneCommit, RacesOnItsOwnBlocksBetweenTbbWorkersAndTheCaller) {
+#if !defined(__SANITIZE_THREAD__)
+  GTEST_SKIP() << "needs the tsan preset's ThreadSanitizer build";
+#else
+  const std::string probe = EMBREE_COMMIT_RACE_PROBE;
+  // No suppressions: a race on a block between a thread that TBB started
+  // (allocation) and the main thread (free), with Embree frames on both
+  // sides and none of coverwalk's.
+  const CommandResult bare =
+      RunCommand("TSAN_OPTIONS=halt_on_error=1 " + probe);
+  EXPECT_TRUE(Contains(bare.output, "WARNING: ThreadSanitizer: data race"))
+      << bare.output;
+  EXPECT_TRUE(Contains(bare.output, "by main thread")) << bare.output;
+  EXPECT_TRUE(Contains(bare.output, "libtbb.so")) << bare.output;
+  EXPECT_TRUE(Contains(bare.output, "SUMMARY: ThreadSanitizer: data race"))
+      << bare.output;
+  EXPECT_TRUE(Contains(bare.output, "libembree3.so")) << bare.output;
+  EXPECT_FALSE(Contains(bare.output, "coverwalk::")) << bare.output;
+  EXPECT_NE(bare.status, 0) << bare.output;
+
+  // With tsan.supp: no report, the probe succeeds, and the entry is what
+  // matched.
+  const CommandResult suppressed = RunCommand(
+      "TSAN_OPTIONS='halt_on_error=1:print_suppressions=1:suppressions=" +
+      (kSanitizersDir / "tsan.supp").string() + "' " + probe);
+  EXPECT_EQ(suppressed.status, 0) << suppressed.output;
+  EXPECT_TRUE(Contains(suppressed.output, "embree: committed"))
+      << suppressed.output;
+  EXPECT_FALSE(Contains(suppressed.output, "WARNING: ThreadSanitizer"))
+      << suppressed.output;
+  EXPECT_TRUE(Contains(suppressed.output, "race:libembree3.so"))
+      << suppressed.output;
+#endif
+}
+
 }  // namespace
 }  // namespace coverwalk
