@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
 #include <string>
 #include <string_view>
 
@@ -19,7 +18,9 @@ namespace coverwalk::test {
 inline std::string BinaryStl(const TriangleMesh& mesh, uint32_t declared_count,
                              std::string_view header = {}) {
   std::string bytes(80, ' ');
-  std::memcpy(bytes.data(), header.data(), std::min<size_t>(header.size(), 80));
+  // (copy, not memcpy: an empty string_view's data() may be null)
+  std::copy_n(header.begin(), std::min<size_t>(header.size(), 80),
+              bytes.begin());
   const auto put = [&](const void* data, size_t size) {
     bytes.append(static_cast<const char*>(data), size);
   };
