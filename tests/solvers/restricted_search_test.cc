@@ -203,15 +203,15 @@ TEST(RestrictedSearch,
   // A stop request (SIGINT in the CLI) while restricted runs go on beside
   // the search: both stop at their next safe point, the search waits for
   // the run it started and keeps the best walk. An instance the exact mode
-  // does not prove within seconds (here its root alone takes > 2 s); the
-  // stop comes 3 s into the solve, when a run has gone on beside the search
-  // (one of 1.2-1.4 s by then, in three runs on the development machine).
+  // does not prove within seconds (one of 150 nodes and 600 targets was
+  // proven in 2.9 s on an idle core, before the stop); the stop comes 3 s
+  // into the solve, in the exact search or in its short IP (1) stage.
   GeometricInstanceOptions instance;
-  instance.num_nodes = 150;
-  instance.num_targets = 600;
+  instance.num_nodes = 400;
+  instance.num_targets = 2000;
   instance.neighbours = 8;
-  instance.size_x = instance.size_y = 60.0;
-  instance.size_z = 10.0;
+  instance.size_x = instance.size_y = 100.0;
+  instance.size_z = 15.0;
   const CoverageGraph g = RandomGeometricCoverageInstance(5, instance).graph;
   PostmanSolverOptions options;
   options.search.time_limit_seconds = 600.0;
