@@ -17,6 +17,10 @@ packages=(
   # fuzzing (preset fuzz, tests/fuzz/): clang and its libFuzzer/sanitizer
   # runtimes
   clang libclang-rt-14-dev
+  # the Python module (python/): pybind11 bindings, numpy arrays, pytest
+  pybind11-dev python3-dev python3-numpy python3-pytest
+  # sweeps on a real single-node Slurm (tests/slurm/)
+  slurm-wlm munge
 )
 
 if [ "$(id -u)" -ne 0 ]; then
