@@ -544,6 +544,7 @@ class Growth {
       result_.seconds_to_100 = point.seconds;
     }
     result_.trace.push_back(point);
+    if (options_.on_batch) options_.on_batch(point);
   }
 
   void Progress(bool final_line) {

@@ -47,6 +47,18 @@
 
 namespace coverwalk {
 
+// One row of the coverage trace, written after every batch.
+struct CoverageTracePoint {
+  double seconds = 0.0;
+  int64_t samples = 0;
+  int32_t nodes = 0;
+  int32_t edges = 0;  // roadmap edges (two arcs each)
+  // Observed targets / all targets, in [0, 1]: the targets are the
+  // structure nodes not classified buried (all of them without a BuriedNodes
+  // classification).
+  double coverage = 0.0;
+};
+
 struct RoadmapOptions {
   int k = 10;                          // neighbours per sample (paper: 10)
   double missing_view_fraction = 0.05; // eps: switch to ADD_MISSING_VIEW below
@@ -75,21 +87,13 @@ struct RoadmapOptions {
   double vertical_yaw = 0.0;           // rad, yaw of sampled vertical arcs
   bool progress = true;                // a progress line on stderr
   double progress_interval = 1.0;      // s between progress lines
+  // Called with every trace point (after every batch), on the thread that
+  // runs Build; may be empty. For callers that show progress their own way
+  // (the Python module's progress callable).
+  std::function<void(const CoverageTracePoint&)> on_batch;
   ViewSearchOptions view_search;
 
   bool IsValid(std::string* error) const;
-};
-
-// One row of the coverage trace, written after every batch.
-struct CoverageTracePoint {
-  double seconds = 0.0;
-  int64_t samples = 0;
-  int32_t nodes = 0;
-  int32_t edges = 0;       // roadmap edges (two arcs each)
-  // Observed targets / all targets, in [0, 1]: the targets are the
-  // structure nodes not classified buried (all of them without a BuriedNodes
-  // classification).
-  double coverage = 0.0;
 };
 
 struct RoadmapResult {

@@ -140,14 +140,9 @@ std::string PlanConfigYaml(const PlanArgs& args,
   return ExperimentConfigYaml(experiment, comment);
 }
 
-struct ModeRun {
-  PostmanSolution solution;
-  std::optional<WalkVerifyResult> verification;  // when there is a walk
-};
-
 // The mode's block: its solve (PostmanSolutionJson) and its verification
 // (null without a walk).
-nlohmann::ordered_json ModeJson(const ModeRun& run) {
+nlohmann::ordered_json ModeJson(const PlanModeRun& run) {
   nlohmann::ordered_json j = PostmanSolutionJson(run.solution);
   if (!run.verification) {
     j["verification"] = nullptr;
@@ -162,7 +157,7 @@ nlohmann::ordered_json ModeJson(const ModeRun& run) {
   return j;
 }
 
-void PrintMode(std::ostream& out, const ModeRun& run) {
+void PrintMode(std::ostream& out, const PlanModeRun& run) {
   const PostmanSolution& s = run.solution;
   out << (s.mode == PostmanMode::kApproximate ? "approximate" : "exact")
       << " walk (" << PostmanStatusName(s.status) << ", "
@@ -196,12 +191,8 @@ void PrintMode(std::ostream& out, const ModeRun& run) {
 
 }  // namespace
 
-int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
+PlanOutcome ExecutePlan(const PlanArgs& args, std::ostream& err) {
   const auto start = Clock::now();
-  // SIGINT / SIGTERM: each stage stops at its next safe point, the stages
-  // after it are skipped, and what was found is written with status
-  // "interrupted" (exit 5); a second signal ends the process at once.
-  const InterruptHandler interrupt_handler;
   if (args.mode != "both" && args.mode != "exact" && args.mode != "approx") {
     throw InputError("--mode: '" + args.mode +
                      "' is not a mode (accepted: both, exact, approx)");
@@ -211,7 +202,8 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
                      " is out of range (accepted: threads >= 0, 0 = all "
                      "cores)");
   }
-  if (args.out.empty()) throw InputError("--out: an output folder is needed");
+  const bool write = !args.out.empty();
+  PlanOutcome outcome;
 
   // Config, scene, structure, start: all input errors surface here, before
   // DIR exists.
@@ -220,25 +212,27 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
     config.seed = *args.seed;
     config.planner.seed = *args.seed;
   }
-  const ExperimentConfig experiment = config;  // DIR/config.yaml
+  outcome.experiment = config;  // DIR/config.yaml
   config.planner.threads = args.threads;
   // Cgl's generators run side by side (results do not depend on it).
   config.solver.cgl.threads = args.threads;
   config.solver.connectivity.threads = args.threads;
   config.solver.restricted_search.threads = args.threads;
   config.planner.progress = !args.quiet;
+  config.planner.on_batch = args.on_roadmap_batch;
   config.solver.search.verbosity =
       args.quiet ? 0 : std::max(config.solver.search.verbosity, 1);
-  const std::string name = std::filesystem::path(args.input).stem().string();
+  outcome.name = std::filesystem::path(args.input).stem().string();
+  const std::string& name = outcome.name;
 
   err << "plan: " << name << ": building the scene\n" << std::flush;
   BuiltScene built = BuildScene(config);
-  const int32_t triangles = built.scene->num_inspected_triangles();
-  const int32_t parts = static_cast<int32_t>(built.parts.size());
-  const std::unique_ptr<InspectionProblem> problem_ptr =
-      MakeInspectionProblem(config, std::move(built));
-  const InspectionProblem& problem = *problem_ptr;
-  const Configuration q0 = StartConfiguration(config, problem);
+  outcome.triangles = built.scene->num_inspected_triangles();
+  outcome.parts = static_cast<int32_t>(built.parts.size());
+  outcome.problem = MakeInspectionProblem(config, std::move(built));
+  const InspectionProblem& problem = *outcome.problem;
+  outcome.q0 = StartConfiguration(config, problem);
+  const Configuration& q0 = outcome.q0;
   CheckStart(problem, q0, config.start.has_value());
   const double scene_seconds = SecondsSince(start);
   {
@@ -255,28 +249,33 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
     }
   }
   err << "plan: scene: " << problem.structure().size() << " structure nodes on "
-      << triangles << " inspected triangles, start " << Position(q0.position)
-      << " (" << Num(scene_seconds, 3) << " s)\n"
+      << outcome.triangles << " inspected triangles, start "
+      << Position(q0.position) << " (" << Num(scene_seconds, 3) << " s)\n"
       << std::flush;
 
   // An earlier run's files go now (a later --mode approx run must not leave
   // walk_exact.csv behind); a folder with files of its own is refused.
-  ResultFolder folder = ResultFolder::Prepare(args.out);
-  if (!folder.removed().empty()) {
-    err << "plan: removed the " << folder.removed().size()
-        << " files of an earlier run in " << args.out << "\n"
-        << std::flush;
+  std::optional<ResultFolder> folder;
+  if (write) {
+    folder.emplace(ResultFolder::Prepare(args.out));
+    if (!folder->removed().empty()) {
+      err << "plan: removed the " << folder->removed().size()
+          << " files of an earlier run in " << args.out << "\n"
+          << std::flush;
+    }
   }
 
   // Buried nodes, then the roadmap.
-  const BuriedNodes buried =
+  outcome.buried =
       ClassifyBuriedNodes(problem, config.buried, config.planner.threads);
+  const BuriedNodes& buried = outcome.buried;
   if (config.buried.exclude) {
     err << "plan: " << buried.OneLine() << "\n" << std::flush;
   }
   const RoadmapBuilder builder(config.planner, problem.sonar(),
                                problem.validator());
-  const RoadmapResult roadmap = builder.Build(q0, &buried);
+  outcome.roadmap = builder.Build(q0, &buried);
+  const RoadmapResult& roadmap = outcome.roadmap;
   const CoverageGraph& graph = roadmap.graph;
   err << "plan: roadmap: " << roadmap.OneLine() << "\n" << std::flush;
 
@@ -285,23 +284,21 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   // IP (1) stage, inside its time limit).
   const bool want_approx = args.mode != "exact";
   const bool want_exact = args.mode != "approx";
-  std::optional<ModeRun> approx;
-  std::optional<ModeRun> exact;
-  PostmanSolution approx_solution;
+  std::optional<PlanModeRun>& approx = outcome.approx;
+  std::optional<PlanModeRun>& exact = outcome.exact;
   if (want_approx && !StopRequested()) {
-    approx_solution = SolveApproximatePostman(graph, config.solver);
-    err << "plan: " << approx_solution.BriefReport() << "\n" << std::flush;
-    approx = ModeRun{approx_solution, std::nullopt};
+    approx = PlanModeRun{SolveApproximatePostman(graph, config.solver),
+                         std::nullopt};
+    err << "plan: " << approx->solution.BriefReport() << "\n" << std::flush;
   }
   if (want_exact && !StopRequested()) {
     // --mode exact: the exact solve runs its own capped IP (1) stage within
     // its time limit.
     const PostmanSolution* incumbent =
-        config.solver.use_approximate_incumbent && want_approx
-            ? &approx_solution
-            : nullptr;
-    exact = ModeRun{SolveExactPostman(graph, config.solver, incumbent),
-                    std::nullopt};
+        config.solver.use_approximate_incumbent && approx ? &approx->solution
+                                                          : nullptr;
+    exact = PlanModeRun{SolveExactPostman(graph, config.solver, incumbent),
+                        std::nullopt};
     err << "plan: " << exact->solution.BriefReport() << "\n" << std::flush;
   }
 
@@ -309,7 +306,7 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   WalkVerifyOptions verify_options;
   verify_options.threads = args.threads;
   double verify_seconds = 0.0;
-  for (std::optional<ModeRun>* run : {&approx, &exact}) {
+  for (std::optional<PlanModeRun>* run : {&approx, &exact}) {
     if (!*run || !(*run)->solution.has_walk()) continue;
     (*run)->verification =
         VerifyWalk(problem, graph, (*run)->solution.walk, verify_options);
@@ -320,39 +317,40 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   }
 
   // Files; figures, then summary.json last.
-  const std::string& dir = args.out;
-  folder.Record("graph.cwg");
-  SaveCoverageGraph(graph, folder.Path("graph.cwg"));
-  folder.Write("config.yaml", PlanConfigYaml(args, experiment, q0));
-  std::vector<LabelledWalk> walks;
-  for (const std::optional<ModeRun>* run : {&approx, &exact}) {
-    if (!*run || !(*run)->solution.has_walk()) continue;
-    const PostmanSolution& s = (*run)->solution;
-    const std::string mode = PostmanModeName(s.mode);
-    folder.Write("walk_" + mode + ".csv", WalkCsv(graph, s.walk));
-    folder.Write("walk_" + mode + ".ply", WalkPly(graph, s.walk));
-    walks.push_back(LabelledWalk{mode, s.walk, s.connecting});
+  if (write) {
+    folder->Record("graph.cwg");
+    SaveCoverageGraph(graph, folder->Path("graph.cwg"));
+    folder->Write("config.yaml", PlanConfigYaml(args, outcome.experiment, q0));
+    std::vector<LabelledWalk> walks;
+    for (const std::optional<PlanModeRun>* run : {&approx, &exact}) {
+      if (!*run || !(*run)->solution.has_walk()) continue;
+      const PostmanSolution& s = (*run)->solution;
+      const std::string mode = PostmanModeName(s.mode);
+      folder->Write("walk_" + mode + ".csv", WalkCsv(graph, s.walk));
+      folder->Write("walk_" + mode + ".ply", WalkPly(graph, s.walk));
+      walks.push_back(LabelledWalk{mode, s.walk, s.connecting});
+    }
+    const PostmanSolution* main_walk =
+        exact && exact->solution.has_walk()     ? &exact->solution
+        : approx && approx->solution.has_walk() ? &approx->solution
+                                                : nullptr;
+    if (main_walk != nullptr) {
+      folder->Write("walk.csv", WalkCsv(graph, main_walk->walk));
+    }
+    folder->Write("walk_arcs.csv", WalkArcsCsv(graph, walks));
+    folder->Write("coverage.csv",
+                  CoverageTraceCsv(roadmap.trace, graph.num_targets));
+    folder->Write("structure_nodes.csv",
+                  StructureNodesCsv(problem.structure(), graph.unobservable));
+    folder->Write("roadmap_nodes.csv", RoadmapNodesCsv(graph));
+    folder->Write("roadmap_edges.csv", RoadmapEdgesCsv(graph));
+    folder->Write("structure.ply", StructurePly(problem.structure()));
+    folder->Write("mesh.obj", SceneObj(problem.scene()));
+    folder->Write("roadmap.ply", RoadmapPly(graph));
   }
-  const PostmanSolution* main_walk =
-      exact && exact->solution.has_walk()     ? &exact->solution
-      : approx && approx->solution.has_walk() ? &approx->solution
-                                              : nullptr;
-  if (main_walk != nullptr) {
-    folder.Write("walk.csv", WalkCsv(graph, main_walk->walk));
-  }
-  folder.Write("walk_arcs.csv", WalkArcsCsv(graph, walks));
-  folder.Write("coverage.csv",
-               CoverageTraceCsv(roadmap.trace, graph.num_targets));
-  folder.Write("structure_nodes.csv",
-               StructureNodesCsv(problem.structure(), graph.unobservable));
-  folder.Write("roadmap_nodes.csv", RoadmapNodesCsv(graph));
-  folder.Write("roadmap_edges.csv", RoadmapEdgesCsv(graph));
-  folder.Write("structure.ply", StructurePly(problem.structure()));
-  folder.Write("mesh.obj", SceneObj(problem.scene()));
-  folder.Write("roadmap.ply", RoadmapPly(graph));
 
   const double nan = std::nan("");
-  auto cost_of = [&](const std::optional<ModeRun>& run) {
+  auto cost_of = [&](const std::optional<PlanModeRun>& run) {
     return run && run->solution.has_walk() ? run->solution.cost : nan;
   };
   const double approx_cost = cost_of(approx);
@@ -360,7 +358,8 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
   const double total_seconds = SecondsSince(start);
   // A stop request at any stage (the verification and the files are written
   // all the same; the figures are skipped).
-  const bool interrupted = StopRequested();
+  outcome.interrupted = StopRequested();
+  const bool interrupted = outcome.interrupted;
   // The summary listing `files` (the last key).
   auto summary_json = [&](const std::vector<std::string>& files) {
     using Json = nlohmann::ordered_json;
@@ -374,8 +373,8 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
     j["seed"] = static_cast<int64_t>(config.seed);
     j["overrides"] = args.overrides;
     j["structure"] = {{"nodes", problem.structure().size()},
-                      {"triangles", triangles},
-                      {"parts", parts},
+                      {"triangles", outcome.triangles},
+                      {"parts", outcome.parts},
                       {"exclude_buried", config.buried.exclude},
                       {"buried", buried.count}};
     Json r;
@@ -424,38 +423,62 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
 
   // The figures read the summary from its draft: summary.json, whose
   // presence means "finished", comes after them.
-  std::string figures_line = interrupted
-                                 ? "figures skipped: interrupted"
-                                 : "figures skipped: --no-figures";
-  if (args.figures && !interrupted) {
-    folder.Write(ResultFolder::kSummaryDraft,
-                 summary_json(folder.SummaryFiles()));
-    for (const std::string& f : PlanFigureFiles()) folder.Record(f);
-    figures_line = DrawFigures(dir, folder.Path(ResultFolder::kSummaryDraft));
-    folder.Remove(ResultFolder::kSummaryDraft);
+  if (!write) {
+    outcome.figures_line = "figures skipped: no output folder";
+    outcome.summary_json = summary_json({});
+    return outcome;
   }
-  folder.Finish(summary_json(folder.SummaryFiles()));
-  err << "plan: results written to " << dir << " (" << Num(total_seconds, 3)
-      << " s)\n"
+  outcome.figures_line = interrupted ? "figures skipped: interrupted"
+                                     : "figures skipped: --no-figures";
+  if (args.figures && !interrupted) {
+    folder->Write(ResultFolder::kSummaryDraft,
+                  summary_json(folder->SummaryFiles()));
+    for (const std::string& f : PlanFigureFiles()) folder->Record(f);
+    outcome.figures_line =
+        DrawFigures(args.out, folder->Path(ResultFolder::kSummaryDraft));
+    folder->Remove(ResultFolder::kSummaryDraft);
+  }
+  outcome.summary_json = summary_json(folder->SummaryFiles());
+  folder->Finish(outcome.summary_json);
+  err << "plan: results written to " << args.out << " ("
+      << Num(total_seconds, 3) << " s)\n"
       << std::flush;
+  return outcome;
+}
+
+int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
+  // SIGINT / SIGTERM: each stage stops at its next safe point, the stages
+  // after it are skipped, and what was found is written with status
+  // "interrupted" (exit 5); a second signal ends the process at once.
+  const InterruptHandler interrupt_handler;
+  if (args.out.empty()) throw InputError("--out: an output folder is needed");
+  const PlanOutcome outcome = ExecutePlan(args, err);
 
   // Table I.
-  out << FormatRoadmapSummary(problem.structure().size(), triangles, roadmap);
-  if (approx) PrintMode(out, *approx);
-  if (exact) PrintMode(out, *exact);
+  out << FormatRoadmapSummary(outcome.problem->structure().size(),
+                              outcome.triangles, outcome.roadmap);
+  if (outcome.approx) PrintMode(out, *outcome.approx);
+  if (outcome.exact) PrintMode(out, *outcome.exact);
+  const double approx_cost =
+      outcome.approx && outcome.approx->solution.has_walk()
+          ? outcome.approx->solution.cost
+          : std::nan("");
+  const double exact_cost = outcome.exact && outcome.exact->solution.has_walk()
+                                ? outcome.exact->solution.cost
+                                : std::nan("");
   if (std::isfinite(approx_cost) && std::isfinite(exact_cost) &&
       approx_cost > 0.0) {
     out << "comparison\n";
     Row(out, "Exact saving vs approximate",
         Num(100.0 * (1.0 - exact_cost / approx_cost), 3) + "%");
   }
-  out << "results in " << dir << "\n" << figures_line << "\n";
-  if (interrupted) {
+  out << "results in " << args.out << "\n" << outcome.figures_line << "\n";
+  if (outcome.interrupted) {
     out << "interrupted by " << StopSignalName(StopSignal())
         << ": the results are what was found so far\n";
   }
   out << std::flush;
-  return interrupted ? kExitInterrupted : kExitOk;
+  return outcome.interrupted ? kExitInterrupted : kExitOk;
 }
 
 void RegisterPlanCommand(CLI::App& app, CommandAction* action) {

@@ -35,12 +35,20 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/buried_nodes.h"
+#include "core/inspection_problem.h"
+#include "core/roadmap_builder.h"
 #include "experiments/command.h"
+#include "experiments/experiment_config.h"
+#include "experiments/walk_verifier.h"
+#include "solvers/postman_solver.h"
 
 namespace CLI {
 class App;
@@ -58,6 +66,34 @@ struct PlanArgs {
   std::string mode = "both";           // both | exact | approx
   bool figures = true;  // run experiments/scripts/plot_results.py
   bool quiet = false;   // no builder / solver progress lines
+  // Called after every roadmap batch with its trace point (language
+  // bindings' progress callbacks); may be empty.
+  std::function<void(const CoverageTracePoint&)> on_roadmap_batch;
+};
+
+// One mode's solve and the verification of its walk.
+struct PlanModeRun {
+  PostmanSolution solution;
+  std::optional<WalkVerifyResult> verification;  // when there is a walk
+};
+
+// Everything one plan computes, as objects.
+struct PlanOutcome {
+  std::string name;             // the input's file stem
+  ExperimentConfig experiment;  // input, --set and --seed applied
+                                // (DIR/config.yaml)
+  std::unique_ptr<InspectionProblem> problem;
+  Configuration q0;
+  int32_t triangles = 0;  // inspected triangles
+  int32_t parts = 0;      // config parts
+  BuriedNodes buried;
+  RoadmapResult roadmap;              // its graph is the plan's graph.cwg
+  std::optional<PlanModeRun> approx;  // the modes run
+  std::optional<PlanModeRun> exact;
+  bool interrupted = false;  // a stop request (core/interrupt.h) ended it
+  std::string summary_json;  // summary.json's text ("files" empty when
+                             // nothing was written)
+  std::string figures_line;  // "figures in DIR/figures" or why not
 };
 
 void RegisterPlanCommand(CLI::App& app, CommandAction* action);
@@ -87,5 +123,12 @@ void RegisterPlanCommand(CLI::App& app, CommandAction* action);
 //                       the files above and summary.draft.json (the summary
 //                       before "files" is final; removed afterwards).
 int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err);
+
+// RunPlan's work without its interrupt handler and without stdout: stage
+// lines go to `err`, a stop request (RequestStop, a caller's handler) ends
+// the stage running and skips the others. With args.out empty nothing is
+// written (no folder, no figures); otherwise DIR as RunPlan writes it. Same
+// InputErrors as RunPlan, before anything is written.
+PlanOutcome ExecutePlan(const PlanArgs& args, std::ostream& err);
 
 }  // namespace coverwalk

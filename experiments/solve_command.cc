@@ -131,7 +131,7 @@ std::string ModeLine(const PostmanSolution& s) {
 }
 }  // namespace
 
-int RunSolve(const SolveArgs& args, std::ostream& out) {
+PostmanSolverOptions SolveOptions(const SolveArgs& args) {
   if (args.mode != "exact" && args.mode != "approx" && args.mode != "both") {
     throw InputError("--mode: '" + args.mode +
                      "' is not a mode (accepted: exact, approx, both)");
@@ -172,7 +172,11 @@ int RunSolve(const SolveArgs& args, std::ostream& out) {
   options.search.time_limit_seconds = args.time_limit;
   options.search.relative_gap = args.gap;
   options.search.verbosity = args.quiet ? 0 : 1;
+  return options;
+}
 
+int RunSolve(const SolveArgs& args, std::ostream& out) {
+  const PostmanSolverOptions options = SolveOptions(args);
   const CoverageGraph graph = LoadGraphOrInstance(args.input);
   EnsureDirectory(args.out);
   // SIGINT / SIGTERM: the searches stop at their next safe point and what

@@ -46,6 +46,11 @@ struct SolveArgs {
 void RegisterSolveCommand(CLI::App& app, CommandAction* action);
 int RunSolve(const SolveArgs& args, std::ostream& out);
 
+// The solver options of `args` (mode, --set overrides, --lp, --time-limit,
+// --gap, --threads, --quiet), checked: InputError naming the flag and the
+// value. `input` and `out` are not looked at.
+PostmanSolverOptions SolveOptions(const SolveArgs& args);
+
 // Loads a .cwg graph (by its "CWGRAPH" magic) or a coverage instance.
 CoverageGraph LoadGraphOrInstance(const std::string& path);
 
