@@ -15,6 +15,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(COVERWALK_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(COVERWALK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(COVERWALK_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(COVERWALK_BUILD_PYTHON "Build the Python module coverwalk (experiments/python)" ON)
 
 # Where the shared meshes live (../shared next to the checkout, as on CI).
 set(COVERWALK_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH
@@ -80,6 +81,22 @@ endif()
 # P/bin/coverwalk and what it needs at run time, P/share/coverwalk/
 # (experiments/CMakeLists.txt).
 include(GNUInstallDirs)
+
+# The Python module (experiments/python/) is a shared object that links the
+# project's static libraries, so their code must be position-independent.
+# The interpreter is Debian's /usr/bin/python3 when there is one (its
+# python3-numpy and python3-pytest are what install_deps.sh installs), not
+# whatever python3 comes first on PATH (pyenv, conda); -DPython3_EXECUTABLE=
+# chooses another.
+if(COVERWALK_BUILD_PYTHON)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 2.6 CONFIG REQUIRED)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 add_subdirectory(core)
 add_subdirectory(solvers)

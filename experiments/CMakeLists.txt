@@ -49,3 +49,6 @@ install(PROGRAMS scripts/plot_results.py DESTINATION ${COVERWALK_INSTALL_SHARE_D
 if(COVERWALK_BUILD_BENCHMARKS)
   add_subdirectory(bench)
 endif()
+if(COVERWALK_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()

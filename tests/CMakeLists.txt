@@ -130,6 +130,11 @@ if(TARGET install_test)
   add_dependencies(install_test coverwalk)
 endif()
 
+# The Python module's pytest suite (experiments/python/).
+if(COVERWALK_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # The libFuzzer harnesses' sources, built here as replay tests of
 # tests/data/regressions/ and their seeds (tests/fuzz/CMakeLists.txt).
 add_subdirectory(fuzz)

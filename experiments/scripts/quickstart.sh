@@ -22,6 +22,9 @@ echo "== coverwalk plan configs/ship_stern.yaml --out build/plan/ship_stern   (e
 ./build/experiments/coverwalk plan configs/ship_stern.yaml --out build/plan/ship_stern \
   --set solver.time_limit=30 --quiet
 echo
+echo "== python3 -c 'import coverwalk'   (the Python package in build/coverwalk; README: Python)"
+(cd build && python3 -c "import coverwalk; print('coverwalk', coverwalk.__version__, 'from', coverwalk.__file__)")
+echo
 echo "Results: build/plan/sphere and build/plan/ship_stern (summary.json, walk.csv,"
 echo "graph.cwg, PLY/OBJ exports); figures in build/plan/*/figures/*.png."
 echo "coverwalk is installed as ${COVERWALK_PREFIX:-/usr/local}/bin/coverwalk (and is"
