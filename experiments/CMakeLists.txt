@@ -17,7 +17,20 @@ add_library(coverwalk_experiments
   walk_csv.cc
   walk_verifier.cc
   plan_summary.cc table_command.cc sweep_command.cc
+  view_command.cc
+  viewer_page.cc
+  ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
 )
+# The viewer's page and script (experiments/viewer/), embedded in the binary.
+add_custom_command(
+  OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
+  COMMAND ${CMAKE_COMMAND}
+          -DHTML=${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.html
+          -DSCRIPT=${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer.js
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cc
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/viewer/embed_viewer.cmake
+  DEPENDS viewer/viewer.html viewer/viewer.js viewer/embed_viewer.cmake
+  COMMENT "Embedding the viewer's page and script")
 add_library(coverwalk::experiments ALIAS coverwalk_experiments)
 target_include_directories(coverwalk_experiments PUBLIC ${PROJECT_SOURCE_DIR})
 # nlohmann_json is PUBLIC: json_files.h, a public header, is written in its

@@ -20,6 +20,7 @@
 #include "experiments/sweep_command.h"
 #include "experiments/table_command.h"
 #include "experiments/verify_command.h"
+#include "experiments/view_command.h"
 
 #ifndef COVERWALK_VERSION
 #define COVERWALK_VERSION "unknown"
@@ -68,6 +69,7 @@ int main(int argc, char** argv) {
   RegisterSweepCommand(app, &action);
   RegisterPlanCommand(app, &action);
   RegisterPlotCommand(app, &action);
+  RegisterViewCommand(app, &action);
 
   // The first word is the verb. CLI11 answers a missing or unknown one with
   // "A subcommand is required"; name the word and list the verbs instead.

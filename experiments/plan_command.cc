@@ -33,6 +33,8 @@
 #include "experiments/result_folder.h"
 #include "experiments/scene_builder.h"
 #include "experiments/solve_command.h"
+#include "experiments/view_command.h"
+#include "experiments/viewer_page.h"
 #include "experiments/walk_verifier.h"
 #include "solvers/postman_solver.h"
 
@@ -111,6 +113,22 @@ std::string DrawFigures(const std::string& dir, const std::string& summary) {
              " failed (exit " + std::to_string(code) + ", see stderr)";
   }
   return "figures skipped: " + reason;
+}
+
+// DIR/viewer.html from the folder's files (the summary read from `summary`);
+// returns the stdout line that says where it is, or why there is none.
+std::string WriteViewer(ResultFolder* folder, const std::string& summary) {
+  try {
+    const ThreeJs three = FindThreeJs();
+    const ViewerPage page = BuildViewerPage(
+        ReadPlanViewerInput(folder->dir(), summary), ViewerOptions{}, three);
+    folder->Write(kViewerFile, page.html);
+    std::string line = "viewer in " + folder->Path(kViewerFile);
+    for (const std::string& note : page.notes) line += " (" + note + ")";
+    return line;
+  } catch (const InputError& e) {
+    return std::string("viewer skipped: ") + e.what();
+  }
 }
 
 double NullIfNegative(double s) { return s < 0.0 ? std::nan("") : s; }
@@ -425,17 +443,25 @@ PlanOutcome ExecutePlan(const PlanArgs& args, std::ostream& err) {
   // presence means "finished", comes after them.
   if (!write) {
     outcome.figures_line = "figures skipped: no output folder";
+    outcome.viewer_line = "viewer skipped: no output folder";
     outcome.summary_json = summary_json({});
     return outcome;
   }
   outcome.figures_line = interrupted ? "figures skipped: interrupted"
                                      : "figures skipped: --no-figures";
-  if (args.figures && !interrupted) {
+  const bool view = args.view.value_or(args.figures);
+  outcome.viewer_line = interrupted    ? "viewer skipped: interrupted"
+                        : args.figures ? "viewer skipped: --no-view"
+                                       : "viewer skipped: --no-figures";
+  if ((args.figures || view) && !interrupted) {
     folder->Write(ResultFolder::kSummaryDraft,
                   summary_json(folder->SummaryFiles()));
-    for (const std::string& f : PlanFigureFiles()) folder->Record(f);
-    outcome.figures_line =
-        DrawFigures(args.out, folder->Path(ResultFolder::kSummaryDraft));
+    const std::string draft = folder->Path(ResultFolder::kSummaryDraft);
+    if (args.figures) {
+      for (const std::string& f : PlanFigureFiles()) folder->Record(f);
+      outcome.figures_line = DrawFigures(args.out, draft);
+    }
+    if (view) outcome.viewer_line = WriteViewer(&*folder, draft);
     folder->Remove(ResultFolder::kSummaryDraft);
   }
   outcome.summary_json = summary_json(folder->SummaryFiles());
@@ -472,7 +498,9 @@ int RunPlan(const PlanArgs& args, std::ostream& out, std::ostream& err) {
     Row(out, "Exact saving vs approximate",
         Num(100.0 * (1.0 - exact_cost / approx_cost), 3) + "%");
   }
-  out << "results in " << args.out << "\n" << outcome.figures_line << "\n";
+  out << "results in " << args.out << "\n"
+      << outcome.figures_line << "\n"
+      << outcome.viewer_line << "\n";
   if (outcome.interrupted) {
     out << "interrupted by " << StopSignalName(StopSignal())
         << ": the results are what was found so far\n";
@@ -503,14 +531,21 @@ void RegisterPlanCommand(CLI::App& app, CommandAction* action) {
                   "Threads (0 = all cores); results do not depend on it");
   sub->add_option("--mode", args->mode, "both, exact or approx")
       ->capture_default_str();
-  sub->add_flag("--no-figures", *no_figures, "Do not draw figures/");
+  sub->add_flag("--no-figures", *no_figures,
+                "Do not draw figures/ (nor viewer.html, unless --view)");
+  auto view = std::make_shared<bool>(false);
+  CLI::Option* view_option = sub->add_flag(
+      "--view,!--no-view", *view,
+      "Write the 3D viewer DIR/viewer.html (default: unless --no-figures)");
   sub->add_flag("-q,--quiet", args->quiet,
                 "No progress lines of the roadmap builder and the solver");
-  sub->callback([args, seed, seed_option, no_figures, action] {
-    if (seed_option->count() > 0) args->seed = *seed;
-    args->figures = !*no_figures;
-    *action = [args] { return RunPlan(*args, std::cout, std::cerr); };
-  });
+  sub->callback(
+      [args, seed, seed_option, no_figures, view, view_option, action] {
+        if (seed_option->count() > 0) args->seed = *seed;
+        args->figures = !*no_figures;
+        if (view_option->count() > 0) args->view = *view;
+        *action = [args] { return RunPlan(*args, std::cout, std::cerr); };
+      });
 }
 
 }  // namespace coverwalk

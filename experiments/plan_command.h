@@ -1,6 +1,7 @@
 // `coverwalk plan <config.yaml | mesh file> --out DIR [--set key=value ...]
 //  [--seed N] [--threads N] [--mode both|exact|approx] [--no-figures]
-//  [--quiet]`: the whole experiment of one config, end to end:
+//  [--view | --no-view] [--quiet]`: the whole experiment of one config, end to
+//  end:
 //
 //   config or mesh file (LoadExperimentInput, with --set and --seed)
 //          -> scene + structure (BuildScene, InspectionProblem)
@@ -65,6 +66,8 @@ struct PlanArgs {
                                        // depend on it, only times)
   std::string mode = "both";           // both | exact | approx
   bool figures = true;  // run experiments/scripts/plot_results.py
+  // Write DIR/viewer.html (view_command.h); default: as `figures`.
+  std::optional<bool> view;
   bool quiet = false;   // no builder / solver progress lines
   // Called after every roadmap batch with its trace point (language
   // bindings' progress callbacks); may be empty.
@@ -94,6 +97,7 @@ struct PlanOutcome {
   std::string summary_json;  // summary.json's text ("files" empty when
                              // nothing was written)
   std::string figures_line;  // "figures in DIR/figures" or why not
+  std::string viewer_line;   // "viewer DIR/viewer.html" or why not
 };
 
 void RegisterPlanCommand(CLI::App& app, CommandAction* action);
@@ -118,6 +122,9 @@ void RegisterPlanCommand(CLI::App& app, CommandAction* action);
 //   walk_arcs.csv, coverage.csv, structure_nodes.csv, roadmap_nodes.csv,
 //   roadmap_edges.csv, structure.ply, mesh.obj, roadmap.ply,
 //   walk_approx.ply, walk_exact.ply (experiments/result_exports.h);
+//   viewer.html         the interactive 3D viewer (view_command.h), unless
+//                       --no-figures or --no-view (--view with --no-figures
+//                       writes it), and not after a stop request;
 //   figures/            by plot_results.py when python3 and matplotlib are
 //                       available (a note on stdout otherwise), drawn from
 //                       the files above and summary.draft.json (the summary

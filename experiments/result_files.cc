@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <system_error>
 
 #include "core/errors.h"
@@ -31,6 +32,15 @@ void WriteFileAtomically(const std::string& path, std::string_view content) {
     throw InputError("cannot write " + path + ": rename from " + tmp +
                      " failed");
   }
+}
+
+std::string ReadFileToString(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path + ": cannot be read");
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (in.bad()) throw InputError(path + ": read error");
+  return text.str();
 }
 
 void EnsureDirectory(const std::string& dir) {

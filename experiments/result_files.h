@@ -13,6 +13,9 @@ namespace coverwalk {
 // temporary file is removed).
 void WriteFileAtomically(const std::string& path, std::string_view content);
 
+// The whole file; InputError naming it when it cannot be read.
+std::string ReadFileToString(const std::string& path);
+
 // Creates `dir` (and its parents) if missing; InputError naming it when it
 // cannot be created or is not a directory.
 void EnsureDirectory(const std::string& dir);

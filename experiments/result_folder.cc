@@ -13,6 +13,7 @@
 #include "experiments/json_files.h"
 #include "experiments/plot_command.h"
 #include "experiments/result_files.h"
+#include "experiments/view_command.h"
 
 namespace coverwalk {
 namespace {
@@ -163,6 +164,7 @@ ResultFolder ResultFolder::Prepare(const std::string& dir) {
   if (earlier_run) {
     owned.insert({kSummary, kSummaryDraft});
     for (const std::string& f : PlanFigureFiles()) owned.insert(f);
+    owned.insert(kViewerFile);  // `coverwalk view DIR` may have written it
   }
 
   std::vector<std::string> to_remove;

@@ -20,7 +20,7 @@
 //   - when either exists: summary.json, summary.draft.json, the marker, and
 //     the figures plot_results.py draws into a plan folder
 //     (PlanFigureFiles(): `coverwalk plot DIR` may have drawn them after the
-//     run);
+//     run), and viewer.html (`coverwalk view DIR` may have written it);
 //   - the temporaries of those files that a killed writer leaves
 //     (<file>.tmp, <file>.tmp.<pid>).
 // A sweep cell's own files, log.txt and error.txt (recognised by the lines

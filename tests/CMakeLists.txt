@@ -133,6 +133,8 @@ endif()
 # The Python module's pytest suite (experiments/python/).
 if(COVERWALK_BUILD_PYTHON)
   add_subdirectory(python)
+  # The 3D viewer in a real browser (needs the package for graph data).
+  add_subdirectory(viewer)
 endif()
 
 # The libFuzzer harnesses' sources, built here as replay tests of
