@@ -21,6 +21,9 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-pytest
   # sweeps on a real single-node Slurm (tests/slurm/)
   slurm-wlm munge
+  # the 3D viewer: three.js inlined into viewer.html; Chromium and PIL for
+  # its browser tests (tests/viewer/)
+  libjs-three chromium python3-pil
 )
 
 if [ "$(id -u)" -ne 0 ]; then
