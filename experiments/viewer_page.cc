@@ -316,7 +316,7 @@ ViewerPage BuildViewerPage(const ViewerInput& input,
     if (stride > 1) {
       page.notes.push_back("structure nodes decimated for display: " +
                            Count(page.nodes) + " of " + Count(num_nodes) +
-                           " (every " + std::to_string(stride) + "th)");
+                           " (one in every " + std::to_string(stride) + ")");
     }
   }
 

@@ -904,3 +904,42 @@ TEST(PlanInterrupt, SigkillAtRandomPointsLeavesNoFolderThatLooksComplete) {
 }
 
 }  // namespace
+
+TEST(PlanCliFolder, AViewerThatViewWroteAfterTheRunIsAnEarlierRunsFile) {
+  // `coverwalk view DIR` adds viewer.html to a finished folder, which the
+  // summary does not list: the next run removes it like plot's figures.
+  TempDir tmp;
+  const fs::path dir = tmp.path() / "run";
+  ASSERT_EQ(Plan(SourcePath("configs/cubes.yaml"), dir, "--no-figures")
+                .exit_code,
+            0);
+  ASSERT_FALSE(fs::exists(dir / "viewer.html"));
+  const RunResult view = Coverwalk("view " + dir.string());
+  ASSERT_EQ(view.exit_code, 0) << Describe(view);
+  ASSERT_TRUE(fs::exists(dir / "viewer.html"));
+  const RunResult again =
+      Plan(SourcePath("configs/cubes.yaml"), dir, "--no-figures");
+  ASSERT_EQ(again.exit_code, 0) << Describe(again);
+  EXPECT_FALSE(fs::exists(dir / "viewer.html"));
+  EXPECT_EQ(SummaryFiles(ReadAll(dir / "summary.json")), FilesUnder(dir));
+}
+
+TEST(PlanCliFolder, TheViewerIsWrittenAndListedUnlessNoFigures) {
+  TempDir tmp;
+  const fs::path with = tmp.path() / "with";
+  const RunResult run =
+      Plan(SourcePath("configs/cubes.yaml"), with, "--no-figures --view");
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.out, "viewer in " + (with / "viewer.html").string()))
+      << run.out;
+  const std::vector<std::string> listed =
+      SummaryFiles(ReadAll(with / "summary.json"));
+  EXPECT_TRUE(std::find(listed.begin(), listed.end(), "viewer.html") !=
+              listed.end());
+  const fs::path without = tmp.path() / "without";
+  const RunResult none =
+      Plan(SourcePath("configs/cubes.yaml"), without, "--no-figures");
+  ASSERT_EQ(none.exit_code, 0) << Describe(none);
+  EXPECT_TRUE(Contains(none.out, "viewer skipped: --no-figures")) << none.out;
+  EXPECT_FALSE(fs::exists(without / "viewer.html"));
+}
