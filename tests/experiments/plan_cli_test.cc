@@ -910,9 +910,8 @@ TEST(PlanCliFolder, AViewerThatViewWroteAfterTheRunIsAnEarlierRunsFile) {
   // summary does not list: the next run removes it like plot's figures.
   TempDir tmp;
   const fs::path dir = tmp.path() / "run";
-  ASSERT_EQ(Plan(SourcePath("configs/cubes.yaml"), dir, "--no-figures")
-                .exit_code,
-            0);
+  ASSERT_EQ(
+      Plan(SourcePath("configs/cubes.yaml"), dir, "--no-figures").exit_code, 0);
   ASSERT_FALSE(fs::exists(dir / "viewer.html"));
   const RunResult view = Coverwalk("view " + dir.string());
   ASSERT_EQ(view.exit_code, 0) << Describe(view);

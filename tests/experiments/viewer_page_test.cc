@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -50,8 +50,12 @@ std::vector<T> Decode(const std::string& s) {
 
 TEST(Base64, MatchesTheRfc4648TestVectors) {
   const std::vector<std::pair<std::string, std::string>> vectors = {
-      {"", ""},         {"f", "Zg=="},        {"fo", "Zm8="},
-      {"foo", "Zm9v"},  {"foob", "Zm9vYg=="}, {"fooba", "Zm9vYmE="},
+      {"", ""},
+      {"f", "Zg=="},
+      {"fo", "Zm8="},
+      {"foo", "Zm9v"},
+      {"foob", "Zm9vYg=="},
+      {"fooba", "Zm9vYmE="},
       {"foobar", "Zm9vYmFy"}};
   for (const auto& [text, encoded] : vectors) {
     EXPECT_EQ(Base64(text.data(), text.size()), encoded) << text;
@@ -114,8 +118,8 @@ ViewerInput TinyInput() {
   const int32_t a0 = g.AddArc(0, 1, 0.0, std::vector<int32_t>{0});
   const int32_t a1 = g.AddArc(1, 2, 1.5, std::vector<int32_t>{1});
   const int32_t a2 = g.AddArc(2, 0, -2.0, std::vector<int32_t>{});
-  in.walks.push_back(ViewerWalk{"exact", "optimal", 12.0, 12.0, 0.0,
-                                {a0, a1, a2}, {0, 1, 0}});
+  in.walks.push_back(
+      ViewerWalk{"exact", "optimal", 12.0, 12.0, 0.0, {a0, a1, a2}, {0, 1, 0}});
   in.figures = {{"cost", "12 m"}};
   return in;
 }
