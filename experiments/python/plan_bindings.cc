@@ -29,6 +29,7 @@ struct PyPlan {
   std::optional<PySolution> exact;
   std::string summary_json;
   std::string figures_line;
+  std::string viewer_line;
 };
 
 std::optional<PySolution> Mode(std::optional<PlanModeRun>&& run,
@@ -55,6 +56,8 @@ void RegisterPlan(py::module_& m) {
       .def_readonly("exact", &PyPlan::exact,
                     "The exact mode's Solution (None when not run)")
       .def_readonly("figures", &PyPlan::figures_line)
+      .def_readonly("viewer", &PyPlan::viewer_line,
+                    "'viewer in DIR/viewer.html', or why there is none")
       .def_property_readonly(
           "summary",
           [](const PyPlan& p) { return JsonToPython(p.summary_json); },
@@ -72,7 +75,8 @@ void RegisterPlan(py::module_& m) {
       "_plan",
       [](const std::string& input, std::vector<std::string> overrides,
          const std::string& out, std::optional<uint64_t> seed,
-         const std::string& mode, int threads, bool figures, bool quiet,
+         const std::string& mode, int threads, bool figures,
+         std::optional<bool> view, bool quiet,
          std::optional<py::function> progress) {
         PlanArgs args;
         args.input = input;
@@ -82,6 +86,7 @@ void RegisterPlan(py::module_& m) {
         args.mode = mode;
         args.threads = threads;
         args.figures = figures;
+        args.view = view;
         args.quiet = quiet;
         std::exception_ptr callback_failure;
         if (progress) {
@@ -116,10 +121,11 @@ void RegisterPlan(py::module_& m) {
         p.exact = Mode(std::move(o.exact), p.graph.graph);
         p.summary_json = std::move(o.summary_json);
         p.figures_line = std::move(o.figures_line);
+        p.viewer_line = std::move(o.viewer_line);
         return py::make_tuple(std::move(p), run.interrupted);
       },
       py::arg("input"), py::arg("overrides"), py::arg("out"), py::arg("seed"),
-      py::arg("mode"), py::arg("threads"), py::arg("figures"), py::arg("quiet"),
+      py::arg("mode"), py::arg("threads"), py::arg("figures"), py::arg("view"), py::arg("quiet"),
       py::arg("progress"));
 }
 

@@ -470,7 +470,8 @@ function animate(now) {
     lastMove = now;
   }
   controls.update();
-  const ratio = now - lastMove < 200 ? movingRatio : fullRatio;
+  const moving = now - lastMove < 200 && !(orbit && orbit.fullResolution);
+  const ratio = moving ? movingRatio : fullRatio;
   if (renderer.getPixelRatio() !== ratio) {
     renderer.setPixelRatio(ratio);
     renderer.setSize(window.innerWidth, window.innerHeight);
@@ -542,9 +543,10 @@ window.coverwalkViewer = {
   resetView,
   // Frames per second while the camera orbits the structure for `ms`
   // (the browser's own timing: requestAnimationFrame callbacks).
-  measureFps(ms) {
+  // With fullResolution, the moving view keeps the full pixel ratio.
+  measureFps(ms, fullResolution) {
     return new Promise((resolve) => {
-      orbit = {radiansPerFrame: 0.02};
+      orbit = {radiansPerFrame: 0.02, fullResolution: !!fullResolution};
       const f0 = frames, t0 = performance.now();
       setTimeout(() => {
         const fps = (frames - f0) * 1000 / (performance.now() - t0);
@@ -556,6 +558,7 @@ window.coverwalkViewer = {
 };
 // Ready once the first frame is drawn.
 requestAnimationFrame(() => requestAnimationFrame(() => {
+                        window.coverwalkViewer.readyMs = performance.now();
                         window.coverwalkViewer.ready = true;
                         document.documentElement.dataset.ready = 'true';
                       }));

@@ -43,7 +43,9 @@ def test_plan_writes_the_folder_the_cli_writes(tmp_path, cli_plan):
 
 
 def test_plan_objects_match_the_folder(tmp_path):
-    result = coverwalk.plan(SPHERE, out=tmp_path / "p", seed=2)
+    result = coverwalk.plan(SPHERE, out=tmp_path / "p", seed=2, view=True)
+    assert result.viewer == f"viewer in {tmp_path / 'p' / 'viewer.html'}"
+    assert "viewer.html" in result.summary["files"]
     exact, approx = result.exact, result.approx
     assert exact.status == "optimal" and approx.status == "optimal"
     assert exact.cost <= approx.cost

@@ -182,13 +182,14 @@ def verify(problem, graph, walk, threads=0):
 
 
 def plan(config_or_mesh, out=None, seed=None, mode="both", threads=0,
-         figures=False, quiet=True, progress=None, **overrides):
+         figures=False, view=None, quiet=True, progress=None, **overrides):
     """The whole experiment of ``coverwalk plan``: scene, roadmap, the
     approximate and/or exact walk (mode "both", "approx", "exact"), each
     verified. ``config_or_mesh`` is a Config or a config / mesh path;
     ``overrides`` are further --set keys. With ``out`` the plan folder is
     written as the command line writes it (figures only with
-    ``figures=True``). Returns a PlanResult."""
+    ``figures=True``; the 3D viewer DIR/viewer.html with ``view=True``, or
+    by default when ``figures``). Returns a PlanResult."""
     if isinstance(config_or_mesh, Config):
         path = config_or_mesh.input
         texts = config_or_mesh.overrides
@@ -198,4 +199,4 @@ def plan(config_or_mesh, out=None, seed=None, mode="both", threads=0,
     texts = texts + _override_texts(overrides)
     out = "" if out is None else _os.fspath(out)
     return _checked(_coverwalk._plan(path, texts, out, seed, mode, threads,
-                                     figures, quiet, progress))
+                                     figures, view, quiet, progress))
