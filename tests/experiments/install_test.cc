@@ -2,7 +2,8 @@
 // from there: `coverwalk --version`, `plot` with the installed plot script,
 // and the Slurm template (experiments/slurm/sweep_array.sbatch) run under
 // bash as an array task, finding the binary on PATH or in the submit
-// folder's build tree.
+// folder's build tree, and refusing an array other than 0-<N-1> unless
+// SHARDS gives N.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -128,13 +129,15 @@ std::string WriteTwoCellSweep(const TempDir& dir) {
                                      "plan_args: [--no-figures, --quiet]\n");
 }
 
-// The template run under bash as array task 1 of 2, with `environment`
-// (VAR=value words, shell-quoted) and nothing else from Slurm.
+// The template run under bash as task 1 of `--array=0-1`, with the array's
+// variables as Slurm sets them, then `environment` (VAR=value words,
+// shell-quoted, which may override them), and nothing else from Slurm.
 RunResult RunTemplate(const std::string& sweep, const std::string& dir,
                       const std::string& environment) {
-  return Shell("env -u COVERWALK SWEEP=" + ShellQuote(sweep) +
+  return Shell("env -u COVERWALK -u SHARDS -u JOBS SWEEP=" + ShellQuote(sweep) +
                " DIR=" + ShellQuote(dir) +
-               " SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=2 " +
+               " SLURM_ARRAY_TASK_ID=1 SLURM_ARRAY_TASK_COUNT=2"
+               " SLURM_ARRAY_TASK_MIN=0 SLURM_ARRAY_TASK_MAX=1 " +
                environment + " bash " +
                ShellQuote(Source("experiments/slurm/sweep_array.sbatch")));
 }
@@ -195,6 +198,28 @@ TEST(SlurmTemplate,
                                         "/build/experiments/coverwalk"))
       << Describe(missing);
   EXPECT_FALSE(fs::exists(dir.path() / "out2"));
+}
+
+TEST(SlurmTemplate, RefusesAnArrayOtherThanZeroToNMinusOneUnlessShardsGivesN) {
+  TempDir dir;
+  const std::string sweep = WriteTwoCellSweep(dir);
+  // Task 1 of `--array=1`: Slurm counts 1 task, from 1 to 1.
+  const std::string alone = "COVERWALK=" + ShellQuote(COVERWALK_BINARY) +
+                            " SLURM_ARRAY_TASK_COUNT=1 SLURM_ARRAY_TASK_MIN=1";
+  const RunResult refused = RunTemplate(sweep, dir.File("out"), alone);
+  EXPECT_EQ(refused.exit_code, 2) << Describe(refused);
+  EXPECT_TRUE(Contains(refused.err, "1 tasks run from 1 to 1, not 0 to 0"))
+      << Describe(refused);
+  EXPECT_FALSE(fs::exists(dir.path() / "out"));
+
+  // The same task resubmitting shard 1 of 2.
+  const RunResult run =
+      RunTemplate(sweep, dir.File("out"), alone + " SHARDS=2");
+  ASSERT_EQ(run.exit_code, 0) << Describe(run);
+  EXPECT_TRUE(Contains(run.err, "shard 1/2 of " + sweep)) << Describe(run);
+  const fs::path cells = dir.path() / "out" / "cells";
+  EXPECT_TRUE(fs::exists(cells / "001" / "summary.json"));
+  EXPECT_FALSE(fs::exists(cells / "000"));
 }
 
 }  // namespace
