@@ -226,24 +226,6 @@ std::vector<std::pair<std::string, std::string>> KeyFigures(const Json& s) {
   return f;
 }
 
-std::string HtmlText(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    if (c == '&') {
-      out += "&amp;";
-    } else if (c == '<') {
-      out += "&lt;";
-    } else if (c == '>') {
-      out += "&gt;";
-    } else if (c == '"') {
-      out += "&quot;";
-    } else {
-      out += c;
-    }
-  }
-  return out;
-}
-
 // The sweep's index page; writes each finished cell's viewer first.
 int RunSweepView(const ViewArgs& args, const ThreeJs& three,
                  std::ostream& out) {
@@ -261,7 +243,7 @@ int RunSweepView(const ViewArgs& args, const ThreeJs& three,
     std::string params;
     if (cell.contains("overrides")) {
       for (const Json& o : cell["overrides"]) {
-        params += "<div>" + HtmlText(o.get<std::string>()) + "</div>";
+        params += "<div>" + HtmlEscape(o.get<std::string>()) + "</div>";
       }
     }
     std::string status = "missing", cost_a = "–", cost_e = "–", gap = "–",
@@ -282,12 +264,12 @@ int RunSweepView(const ViewArgs& args, const ThreeJs& three,
           ReadPlanViewerInput(dir, dir + "/summary.json"), args.options, three);
       WriteFileAtomically(dir + "/" + kViewerFile, page.html);
       ++written;
-      viewer = "<a href=\"cells/" + HtmlText(id) + "/" + kViewerFile +
+      viewer = "<a href=\"cells/" + HtmlEscape(id) + "/" + kViewerFile +
                "\">viewer</a>";
       for (const char* f : {"walk", "coverage", "roadmap", "structure"}) {
         const std::string png = std::string("figures/") + f + ".png";
         if (fs::exists(dir + "/" + png, ec)) {
-          const std::string href = "cells/" + HtmlText(id) + "/" + png;
+          const std::string href = "cells/" + HtmlEscape(id) + "/" + png;
           figures += "<a href=\"" + href + "\"><img src=\"" + href +
                      "\" alt=\"" + f + "\"></a>";
         }
@@ -295,8 +277,8 @@ int RunSweepView(const ViewArgs& args, const ThreeJs& three,
     } else if (fs::exists(dir + "/error.txt", ec)) {
       status = "failed";
     }
-    rows << "<tr><td>" << HtmlText(id) << "</td><td>" << params << "</td><td>"
-         << HtmlText(status) << "</td><td>" << cost_a << "</td><td>" << cost_e
+    rows << "<tr><td>" << HtmlEscape(id) << "</td><td>" << params << "</td><td>"
+         << HtmlEscape(status) << "</td><td>" << cost_a << "</td><td>" << cost_e
          << "</td><td>" << gap << "</td><td>" << viewer << "</td><td>"
          << figures << "</td></tr>\n";
   }
@@ -304,14 +286,14 @@ int RunSweepView(const ViewArgs& args, const ThreeJs& three,
       "coverwalk sweep: " + fs::path(args.dir).filename().string();
   std::ostringstream html;
   html << "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">"
-       << "<title>" << HtmlText(title) << "</title><style>"
+       << "<title>" << HtmlEscape(title) << "</title><style>"
        << "body{font:14px system-ui,sans-serif;margin:20px}"
        << "table{border-collapse:collapse}"
        << "td,th{border:1px solid #ccc;padding:4px 8px;vertical-align:top}"
        << "img{height:90px;margin-right:4px}</style></head><body>\n<h1>"
-       << HtmlText(title) << "</h1>\n<p>" << cells << " cells, " << written
+       << HtmlEscape(title) << "</h1>\n<p>" << cells << " cells, " << written
        << " with a viewer. Sweep file: "
-       << HtmlText(sweep.value("sweep_file", std::string())) << "</p>\n"
+       << HtmlEscape(sweep.value("sweep_file", std::string())) << "</p>\n"
        << "<table><tr><th>cell</th><th>parameters</th><th>status</th>"
        << "<th>approx [m]</th><th>exact [m]</th><th>gap</th><th>viewer</th>"
        << "<th>figures</th></tr>\n"

@@ -46,29 +46,6 @@ void ReplaceMarker(std::string* text, const std::string& marker,
   text->replace(at, marker.size(), value);
 }
 
-std::string HtmlEscape(const std::string& s) {
-  std::string out;
-  for (const char c : s) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
-
 template <typename T>
 std::string Base64Of(const std::vector<T>& v) {
   return Base64(v.data(), v.size() * sizeof(T));
@@ -94,6 +71,29 @@ std::string Count(int64_t n) {
 }
 
 }  // namespace
+
+std::string HtmlEscape(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    switch (c) {
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
+    }
+  }
+  return out;
+}
 
 bool ViewerOptions::IsValid(std::string* error) const {
   std::ostringstream out;

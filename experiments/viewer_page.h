@@ -102,6 +102,9 @@ struct ViewerPage {
 ViewerPage BuildViewerPage(const ViewerInput& input,
                            const ViewerOptions& options, const ThreeJs& three);
 
+// `s` with & < > " as HTML character references (text and attribute values).
+std::string HtmlEscape(const std::string& s);
+
 // RFC 4648 base64 of `size` bytes.
 std::string Base64(const void* data, size_t size);
 

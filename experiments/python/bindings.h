@@ -7,6 +7,8 @@
 #include <pybind11/pybind11.h>
 
 #include <cstdint>
+#include <exception>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -67,6 +69,12 @@ py::array_t<double> Configurations(
     const std::vector<Configuration>& q);                        // N x 4
 py::array_t<double> ConfigurationArray(const Configuration& q);  // (4,)
 py::dict TracePointDict(const CoverageTracePoint& point);
+// The roadmap builder's on_batch for a Python progress callable (empty
+// without one): called on the building thread, it takes the GIL and passes
+// TracePointDict(point). An exception from the callable is stored in
+// *failure and stops the build (RequestStop); the caller rethrows it.
+std::function<void(const CoverageTracePoint&)> ProgressCallback(
+    const std::optional<py::function>& progress, std::exception_ptr* failure);
 py::dict RoadmapDict(const RoadmapResult& roadmap);
 // JSON text to Python objects (json.loads).
 py::object JsonToPython(const std::string& text);

@@ -122,6 +122,22 @@ py::dict TracePointDict(const CoverageTracePoint& point) {
   return d;
 }
 
+std::function<void(const CoverageTracePoint&)> ProgressCallback(
+    const std::optional<py::function>& progress, std::exception_ptr* failure) {
+  if (!progress) return {};
+  const py::function* callable = &*progress;
+  return [callable, failure](const CoverageTracePoint& point) {
+    if (*failure) return;
+    py::gil_scoped_acquire acquire;
+    try {
+      (*callable)(TracePointDict(point));
+    } catch (...) {
+      *failure = std::current_exception();
+      RequestStop();
+    }
+  };
+}
+
 py::dict RoadmapDict(const RoadmapResult& r) {
   py::dict d;
   d["status"] = RoadmapStatusName(r.status);
@@ -313,18 +329,7 @@ void RegisterGraph(py::module_& m) {
         options.threads = threads;
         options.progress = !quiet;
         std::exception_ptr callback_failure;
-        if (progress) {
-          options.on_batch = [&](const CoverageTracePoint& point) {
-            if (callback_failure) return;
-            py::gil_scoped_acquire acquire;
-            try {
-              (*progress)(TracePointDict(point));
-            } catch (...) {
-              callback_failure = std::current_exception();
-              RequestStop();
-            }
-          };
-        }
+        options.on_batch = ProgressCallback(progress, &callback_failure);
         auto run = RunInterruptible([&] {
           const InspectionProblem& p = *problem.problem;
           const BuriedNodes buried =

@@ -89,18 +89,7 @@ void RegisterPlan(py::module_& m) {
         args.view = view;
         args.quiet = quiet;
         std::exception_ptr callback_failure;
-        if (progress) {
-          args.on_roadmap_batch = [&](const CoverageTracePoint& point) {
-            if (callback_failure) return;
-            py::gil_scoped_acquire acquire;
-            try {
-              (*progress)(TracePointDict(point));
-            } catch (...) {
-              callback_failure = std::current_exception();
-              RequestStop();
-            }
-          };
-        }
+        args.on_roadmap_batch = ProgressCallback(progress, &callback_failure);
         std::ostringstream silent;
         std::ostream& err =
             quiet ? static_cast<std::ostream&>(silent) : std::cerr;
@@ -125,8 +114,8 @@ void RegisterPlan(py::module_& m) {
         return py::make_tuple(std::move(p), run.interrupted);
       },
       py::arg("input"), py::arg("overrides"), py::arg("out"), py::arg("seed"),
-      py::arg("mode"), py::arg("threads"), py::arg("figures"), py::arg("view"), py::arg("quiet"),
-      py::arg("progress"));
+      py::arg("mode"), py::arg("threads"), py::arg("figures"), py::arg("view"),
+      py::arg("quiet"), py::arg("progress"));
 }
 
 }  // namespace coverwalk::python
