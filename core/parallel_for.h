@@ -3,6 +3,8 @@
 // its outputs; results are then independent of the thread count.
 #pragma once
 
+#include <sched.h>
+
 #include <algorithm>
 #include <atomic>
 #include <thread>
@@ -10,10 +12,24 @@
 
 namespace coverwalk {
 
-// 0 -> the hardware's thread count (at least 1).
+// The CPUs the calling thread may run on (its affinity mask: what taskset,
+// numactl, Slurm's task/affinity or a cgroup cpuset allow), at least 1; the
+// hardware's thread count when the mask cannot be read. A Slurm task given
+// --cpus-per-task=2 on a 64-core node thus sees 2 when Slurm binds tasks to
+// their CPUs.
+inline int AvailableCores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (sched_getaffinity(0, sizeof(set), &set) == 0) {
+    return std::max(1, CPU_COUNT(&set));
+  }
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+// 0 -> AvailableCores().
 inline int ResolveThreadCount(int threads) {
   if (threads > 0) return threads;
-  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return AvailableCores();
 }
 
 template <class Body>

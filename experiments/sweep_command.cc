@@ -29,6 +29,7 @@
 
 #include "core/errors.h"
 #include "core/interrupt.h"
+#include "core/parallel_for.h"
 #include "experiments/config_reader.h"
 #include "experiments/experiment_config.h"
 #include "experiments/json_files.h"
@@ -1031,10 +1032,7 @@ int RunSweep(const SweepArgs& args, std::ostream& out, std::ostream& err) {
   // Cells in parallel share the cores (plan's results do not depend on its
   // thread count, only its times).
   const int cell_threads =
-      args.jobs > 1
-          ? std::max(1, static_cast<int>(std::thread::hardware_concurrency()) /
-                            args.jobs)
-          : 0;
+      args.jobs > 1 ? std::max(1, AvailableCores() / args.jobs) : 0;
   const size_t threads =
       std::min<size_t>(static_cast<size_t>(args.jobs), todo.size());
   CellGroups groups(threads);

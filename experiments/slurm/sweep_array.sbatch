@@ -32,10 +32,12 @@
 #
 # Optional variables: JOBS, the cells a task runs at once (`sweep --jobs`,
 # default 1); SHARDS, N, to resubmit some of the N shards (below). Each
-# cell's plan runs as many threads as the node has cores (with JOBS=J, cores
-# / J), not as many as --cpus-per-task gives it, unless the sweep file's
-# plan_args set them: `plan_args: [--no-figures, --threads, "2"]` matches
-# --cpus-per-task=2. The results do not depend on the thread count.
+# cell's plan runs as many threads as the task has CPUs in its affinity mask
+# (with JOBS=J, that / J): what --cpus-per-task gives it where Slurm binds
+# tasks to their CPUs (task/affinity or task/cgroup, the usual setup), all
+# the node's cores where it does not (task/none); there, set them in the
+# sweep file's plan_args: `plan_args: [--no-figures, --threads, "2"]`
+# matches --cpus-per-task=2. The results do not depend on the thread count.
 #
 # A task exits with its shard's sweep status: 0 when all its cells are done,
 # 4 when some failed (their error.txt says why; Slurm marks the task FAILED).

@@ -13,12 +13,36 @@
 namespace coverwalk {
 namespace {
 
-TEST(ParallelFor, ZeroMeansTheHardwareThreadCountAndAPositiveCountIsKept) {
+TEST(ParallelFor, ZeroMeansTheAvailableCoresAndAPositiveCountIsKept) {
   EXPECT_GE(ResolveThreadCount(0), 1);
-  EXPECT_EQ(ResolveThreadCount(0),
+  EXPECT_EQ(ResolveThreadCount(0), AvailableCores());
+  EXPECT_LE(AvailableCores(),
             std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
   EXPECT_EQ(ResolveThreadCount(1), 1);
   EXPECT_EQ(ResolveThreadCount(7), 7);
+}
+
+TEST(ParallelFor, AvailableCoresFollowsTheAffinityMask) {
+  // A thread bound to one CPU (as taskset -c or Slurm's task binding binds
+  // a task) sees one core.
+  int seen = -1;
+  std::thread bound([&] {
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    cpu_set_t current;
+    ASSERT_EQ(sched_getaffinity(0, sizeof(current), &current), 0);
+    for (int cpu = 0; cpu < CPU_SETSIZE; ++cpu) {
+      if (CPU_ISSET(cpu, &current)) {
+        CPU_SET(cpu, &one);
+        break;
+      }
+    }
+    ASSERT_EQ(sched_setaffinity(0, sizeof(one), &one), 0);
+    seen = AvailableCores();
+  });
+  bound.join();
+  EXPECT_EQ(seen, 1);
+  EXPECT_EQ(ResolveThreadCount(0), AvailableCores());
 }
 
 TEST(ParallelFor, CallsTheBodyOnceForEveryIndexWhateverTheThreadCount) {
