@@ -26,6 +26,7 @@ echo "== python3 -c 'import coverwalk'   (the Python package in build/coverwalk;
 (cd build && python3 -c "import coverwalk; print('coverwalk', coverwalk.__version__, 'from', coverwalk.__file__)")
 echo
 echo "Results: build/plan/sphere and build/plan/ship_stern (summary.json, walk.csv,"
-echo "graph.cwg, PLY/OBJ exports); figures in build/plan/*/figures/*.png."
+echo "graph.cwg, PLY/OBJ exports); figures in build/plan/*/figures/*.png; the 3D"
+echo "viewer: open build/plan/ship_stern/viewer.html in a browser (README: The 3D viewer)."
 echo "coverwalk is installed as ${COVERWALK_PREFIX:-/usr/local}/bin/coverwalk (and is"
 echo "build/experiments/coverwalk in the checkout)."
