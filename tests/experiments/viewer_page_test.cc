@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -44,7 +45,9 @@ template <typename T>
 std::vector<T> Decode(const std::string& s) {
   const std::vector<uint8_t> bytes = Unbase64(s);
   std::vector<T> v(bytes.size() / sizeof(T));
-  std::memcpy(v.data(), bytes.data(), v.size() * sizeof(T));
+  // Not memcpy: an empty vector's data() may be null (UBSan).
+  std::copy_n(bytes.data(), v.size() * sizeof(T),
+              reinterpret_cast<uint8_t*>(v.data()));
   return v;
 }
 
