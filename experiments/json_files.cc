@@ -2,10 +2,8 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <fstream>
 #include <iterator>
 #include <set>
-#include <sstream>
 #include <vector>
 
 #include "core/errors.h"
@@ -178,16 +176,7 @@ Json ParseJson(std::string_view text, const std::string& source_name) {
 }
 
 Json ReadJsonFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    throw InputError(path +
-                     ": cannot open the file (it is missing or not "
-                     "readable)");
-  }
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": cannot read the file");
-  return ParseJson(text.str(), path);
+  return ParseJson(ReadFileToString(path), path);
 }
 
 const char* JsonTypeName(const Json& value) {

@@ -144,12 +144,18 @@ std::string SceneObj(const Scene& scene) {
   return out.str();
 }
 
-std::string RoadmapPly(const CoverageGraph& graph) {
+std::vector<std::pair<int32_t, int32_t>> RoadmapEdges(
+    const CoverageGraph& graph) {
   std::set<std::pair<int32_t, int32_t>> edges;
   for (const GraphArc& arc : graph.arcs) {
     if (arc.tail == arc.head) continue;
     edges.emplace(std::min(arc.tail, arc.head), std::max(arc.tail, arc.head));
   }
+  return {edges.begin(), edges.end()};
+}
+
+std::string RoadmapPly(const CoverageGraph& graph) {
+  const std::vector<std::pair<int32_t, int32_t>> edges = RoadmapEdges(graph);
   std::ostringstream out = NumberStream();
   PlyHeader(out, "roadmap", graph.nodes.size(), kXyz, edges.size());
   for (const Configuration& q : graph.nodes) {

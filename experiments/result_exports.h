@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/coverage_graph.h"
@@ -62,8 +63,13 @@ std::string StructurePly(const Structure& structure);
 // no triangle is left out).
 std::string SceneObj(const Scene& scene);
 
-// roadmap.ply: one vertex per graph node (x y z), one edge per unordered
-// pair of nodes joined by at least one arc (vertex1 < vertex2).
+// The roadmap's edges: each unordered pair of distinct nodes joined by at
+// least one arc, as (u, v) with u < v, ascending (roadmap.ply, the viewer).
+std::vector<std::pair<int32_t, int32_t>> RoadmapEdges(
+    const CoverageGraph& graph);
+
+// roadmap.ply: one vertex per graph node (x y z), one edge per RoadmapEdges
+// pair (vertex1 < vertex2).
 std::string RoadmapPly(const CoverageGraph& graph);
 
 // walk_*.ply: the walk as a polyline: the depot, then the head of each arc

@@ -36,10 +36,14 @@ void WriteFileAtomically(const std::string& path, std::string_view content) {
 
 std::string ReadFileToString(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot be read");
+  if (!in) {
+    throw InputError(path +
+                     ": cannot open the file (it is missing or not "
+                     "readable)");
+  }
   std::ostringstream text;
   text << in.rdbuf();
-  if (in.bad()) throw InputError(path + ": read error");
+  if (in.bad()) throw InputError(path + ": cannot read the file");
   return text.str();
 }
 

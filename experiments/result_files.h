@@ -13,7 +13,8 @@ namespace coverwalk {
 // temporary file is removed).
 void WriteFileAtomically(const std::string& path, std::string_view content);
 
-// The whole file; InputError naming it when it cannot be read.
+// The whole file; InputError "<path>: cannot open the file (it is missing
+// or not readable)" or "<path>: cannot read the file".
 std::string ReadFileToString(const std::string& path);
 
 // Creates `dir` (and its parents) if missing; InputError naming it when it

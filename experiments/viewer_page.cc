@@ -4,15 +4,14 @@
 #include <array>
 #include <cmath>
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
-#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 #include <unordered_map>
 
 #include "core/errors.h"
+#include "experiments/result_exports.h"
 #include "experiments/result_files.h"
 
 namespace coverwalk {
@@ -325,12 +324,7 @@ ViewerPage BuildViewerPage(const ViewerInput& input,
     std::vector<float> positions;
     for (const Configuration& q : graph.nodes)
       AppendPoint(&positions, q.position);
-    std::set<std::pair<int32_t, int32_t>> edges;
-    for (const GraphArc& a : graph.arcs) {
-      if (a.tail != a.head) {
-        edges.emplace(std::min(a.tail, a.head), std::max(a.tail, a.head));
-      }
-    }
+    const std::vector<std::pair<int32_t, int32_t>> edges = RoadmapEdges(graph);
     const int64_t total = static_cast<int64_t>(edges.size());
     const int64_t edge_stride = std::max<int64_t>(
         1, (total + options.max_roadmap_edges - 1) / options.max_roadmap_edges);

@@ -131,6 +131,31 @@ if(TARGET install_test)
   add_dependencies(install_test coverwalk)
 endif()
 
+# pytest suites: one CTest test `<prefix>.<stem>` per test_*.py file of the
+# calling folder, so that they run side by side under `ctest -j`, with the
+# interpreter the module was built for, the build tree's package on
+# PYTHONPATH, and the CLI, the source folder, cmake and the build folder
+# named in the environment.
+# coverwalk_add_pytest_files(prefix LABELS label... [SKIP_RETURN_CODE code])
+function(coverwalk_add_pytest_files prefix)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "SKIP_RETURN_CODE" "LABELS")
+  file(GLOB files CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/test_*.py")
+  foreach(file ${files})
+    get_filename_component(stem "${file}" NAME_WE)
+    add_test(NAME ${prefix}.${stem}
+      COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${file}"
+      WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}")
+    set_tests_properties(${prefix}.${stem} PROPERTIES
+      LABELS "${arg_LABELS}"
+      TIMEOUT ${COVERWALK_TEST_TIMEOUT}
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;COVERWALK_BINARY=$<TARGET_FILE:coverwalk>;COVERWALK_SOURCE_DIR=${PROJECT_SOURCE_DIR};COVERWALK_CMAKE_COMMAND=${CMAKE_COMMAND};COVERWALK_BUILD_DIR=${PROJECT_BINARY_DIR}")
+    if(DEFINED arg_SKIP_RETURN_CODE)
+      set_tests_properties(${prefix}.${stem} PROPERTIES
+        SKIP_RETURN_CODE ${arg_SKIP_RETURN_CODE})
+    endif()
+  endforeach()
+endfunction()
+
 # The Python module's pytest suite (experiments/python/).
 if(COVERWALK_BUILD_PYTHON)
   add_subdirectory(python)

@@ -12,6 +12,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/coverage_graph.h"
@@ -50,6 +51,15 @@ struct PyGraph {
   std::shared_ptr<const RoadmapResult> roadmap;  // may be null; when set,
                                                  // graph points into it
 };
+
+// The PyGraph of a roadmap build: its graph (an aliasing pointer into
+// `roadmap`) and the report.
+inline PyGraph GraphOfRoadmap(std::shared_ptr<const RoadmapResult> roadmap) {
+  PyGraph g;
+  g.graph = std::shared_ptr<const CoverageGraph>(roadmap, &roadmap->graph);
+  g.roadmap = std::move(roadmap);
+  return g;
+}
 
 // coverwalk.Solution: one mode's PostmanSolution on `graph`, and the
 // verification of its walk when plan verified it.

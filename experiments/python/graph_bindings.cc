@@ -339,12 +339,8 @@ void RegisterGraph(py::module_& m) {
               builder.Build(problem.q0, &buried));
         });
         if (callback_failure) std::rethrow_exception(callback_failure);
-        PyGraph g;
-        // The graph lives inside the roadmap result (aliasing pointer).
-        g.graph =
-            std::shared_ptr<const CoverageGraph>(run.value, &run.value->graph);
-        g.roadmap = run.value;
-        return py::make_tuple(g, run.interrupted);
+        return py::make_tuple(GraphOfRoadmap(std::move(run.value)),
+                              run.interrupted);
       },
       py::arg("problem"), py::arg("seed"), py::arg("threads"),
       py::arg("progress"), py::arg("quiet"));

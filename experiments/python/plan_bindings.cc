@@ -102,10 +102,8 @@ void RegisterPlan(py::module_& m) {
         p.problem.q0 = o.q0;
         p.problem.config = o.experiment;
         p.problem.problem = std::move(o.problem);
-        auto roadmap = std::make_shared<RoadmapResult>(std::move(o.roadmap));
-        p.graph.graph =
-            std::shared_ptr<const CoverageGraph>(roadmap, &roadmap->graph);
-        p.graph.roadmap = roadmap;
+        p.graph = GraphOfRoadmap(
+            std::make_shared<RoadmapResult>(std::move(o.roadmap)));
         p.approx = Mode(std::move(o.approx), p.graph.graph);
         p.exact = Mode(std::move(o.exact), p.graph.graph);
         p.summary_json = std::move(o.summary_json);
