@@ -135,6 +135,9 @@ void ReadSolver(ConfigMap& root, PostmanSolverOptions* solver) {
             Range::AtLeast(0));
   map->Read("strong_branching_candidates",
             &solver->search.strong_branching_candidates, Range::AtLeast(0));
+  map->Read("strong_branching_iteration_limit",
+            &solver->search.strong_branching_iteration_limit,
+            Range::AtLeast(0));
   map->Read("restricted_search_runs", &solver->restricted_search.max_runs,
             Range::AtLeast(0));
   map->Read("restricted_search_time_fraction",
@@ -730,6 +733,8 @@ std::string ExperimentConfigYaml(const ExperimentConfig& config,
   y.Key(2, "max_cut_rounds_node", std::to_string(s.search.max_cut_rounds_node));
   y.Key(2, "strong_branching_candidates",
         std::to_string(s.search.strong_branching_candidates));
+  y.Key(2, "strong_branching_iteration_limit",
+        std::to_string(s.search.strong_branching_iteration_limit));
   y.Key(2, "restricted_search_runs",
         std::to_string(s.restricted_search.max_runs));
   y.Key(2, "restricted_search_time_fraction",

@@ -232,10 +232,8 @@ PlanOutcome ExecutePlan(const PlanArgs& args, std::ostream& err) {
   }
   outcome.experiment = config;  // DIR/config.yaml
   config.planner.threads = args.threads;
-  // Cgl's generators run side by side (results do not depend on it).
-  config.solver.cgl.threads = args.threads;
-  config.solver.connectivity.threads = args.threads;
-  config.solver.restricted_search.threads = args.threads;
+  // The solver's parallel parts (results do not depend on it).
+  config.solver.SetThreads(args.threads);
   config.planner.progress = !args.quiet;
   config.planner.on_batch = args.on_roadmap_batch;
   config.solver.search.verbosity =

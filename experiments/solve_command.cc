@@ -166,9 +166,7 @@ PostmanSolverOptions SolveOptions(const SolveArgs& args) {
                      " is out of range (accepted: threads >= 0, 0 = all "
                      "cores)");
   }
-  options.cgl.threads = args.threads;
-  options.connectivity.threads = args.threads;
-  options.restricted_search.threads = args.threads;
+  options.SetThreads(args.threads);
   options.search.time_limit_seconds = args.time_limit;
   options.search.relative_gap = args.gap;
   options.search.verbosity = args.quiet ? 0 : 1;

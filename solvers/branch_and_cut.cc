@@ -127,6 +127,11 @@ bool BranchAndCutOptions::IsValid(std::string* error) const {
     return fail("strong_branching_candidates and "
                 "strong_branching_reliability must be >= 0");
   }
+  if (strong_branching_threads < 0 || strong_branching_iteration_limit < 0) {
+    return fail(
+        "strong_branching_threads and "
+        "strong_branching_iteration_limit must be >= 0");
+  }
   if (heuristic_frequency < 1) {
     return fail("heuristic_frequency = " +
                 std::to_string(heuristic_frequency) + " must be >= 1");
@@ -374,7 +379,9 @@ BranchAndCut::Impl::Impl(MixedIntegerProblem problem, LpBackend* backend,
       problem_.integer, problem_.branch_priority,
       ReliabilityBranchingOptions{options_.integrality_tolerance,
                                   options_.strong_branching_candidates,
-                                  options_.strong_branching_reliability});
+                                  options_.strong_branching_reliability,
+                                  options_.strong_branching_threads,
+                                  options_.strong_branching_iteration_limit});
   implications_.emplace(problem_.lp.num_cols(), problem_.implications);
 }
 

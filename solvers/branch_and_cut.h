@@ -161,6 +161,17 @@ struct BranchAndCutOptions {
   // score. 0 candidates = pure pseudocost branching. Both >= 0.
   int32_t strong_branching_candidates = 8;
   int32_t strong_branching_reliability = 1;
+  // Clp probes run side by side on this many threads (0 = all cores; the
+  // search is the same for any count, branching.h), each stopped after
+  // `strong_branching_iteration_limit` dual simplex pivots (0 = none).
+  // Both >= 0. The limit of 100 (CBC and SCIP cap their probes too): on
+  // the DTC stern at 0.25 m the exact mode's 120 s gap went from 1.12-1.14%
+  // to 0.79-0.82% (two runs each), the ship stern's 60 s gaps moved little
+  // (seeds 1-4 a little lower, seed 5 higher), the small instances of the
+  // benchmarks took the same time (BENCHMARKS.md "Parallel strong
+  // branching").
+  int32_t strong_branching_threads = 1;
+  int32_t strong_branching_iteration_limit = 100;
   // Run callbacks->Heuristic every this many nodes, and every this many
   // cut rounds at the root. >= 1.
   int32_t heuristic_frequency = 10;

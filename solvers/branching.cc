@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 
 #include "core/check.h"
+#include "core/parallel_for.h"
 
 namespace coverwalk {
 
@@ -76,6 +78,36 @@ double ProbeBound(const ProbeLp& lp, int32_t col, double lo, double hi,
   return lp.bound(result);
 }
 
+double ProbeBoundOnOwnBackend(const ProbeLp& lp, int32_t col, double lo,
+                              double hi, const LpWarmStart& base,
+                              int32_t iteration_limit,
+                              StrongBranchingStats* stats) {
+  const LpBackend& node = *lp.backend;
+  const double new_lo = std::max(lo, node.model().col_lo(col));
+  const double new_hi = std::min(hi, node.model().col_hi(col));
+  if (new_lo > new_hi) return kInf;  // the child's bounds are empty
+  LpBackendOptions options = node.options();
+  if (iteration_limit > 0) {
+    options.simplex_iteration_limit =
+        std::min(options.simplex_iteration_limit, iteration_limit);
+  }
+  const std::unique_ptr<LpBackend> probe = MakeLpBackend(node.kind(), options);
+  probe->Load(node.model());
+  probe->SetColumnBounds(col, new_lo, new_hi);
+  if (!base.empty()) probe->RestoreWarmStart(base);
+  const LpResult result = probe->Solve();
+  ++stats->lps;
+  stats->iterations += result.iterations;
+  stats->seconds += result.seconds;
+  if (result.status == LpStatus::kInfeasible) return kInf;
+  if (result.status == LpStatus::kIterationLimit && iteration_limit > 0 &&
+      std::isfinite(result.objective)) {
+    return result.objective;
+  }
+  if (!result.optimal()) return std::numeric_limits<double>::quiet_NaN();
+  return lp.bound(result);
+}
+
 ReliabilityBranching::ReliabilityBranching(
     std::span<const uint8_t> integer, std::span<const int32_t> branch_priority,
     const ReliabilityBranchingOptions& options)
@@ -137,15 +169,42 @@ int32_t ReliabilityBranching::SelectColumn(
   const size_t probes =
       std::min(unreliable.size(),
                static_cast<size_t>(options_.strong_branching_candidates));
+  // probe_bounds[p] = {down, up} child bounds of candidate unreliable[p];
+  // a probe not run (out of time) stays NaN, as a failed one.
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  std::vector<std::pair<double, double>> probe_bounds(probes, {kNaN, kNaN});
+  if (lp.backend->kind() == LpBackendKind::kClp) {
+    std::vector<StrongBranchingStats> probe_stats(probes);
+    ParallelFor(static_cast<int>(probes), options_.threads, [&](int p) {
+      if (out_of_time()) return;
+      const int32_t col = candidates[unreliable[p]].col;
+      const double v = x[col];
+      StrongBranchingStats* st = &probe_stats[p];
+      const int32_t limit = options_.probe_iteration_limit;
+      probe_bounds[p] = {
+          ProbeBoundOnOwnBackend(lp, col, -kInf, std::floor(v), base, limit,
+                                 st),
+          ProbeBoundOnOwnBackend(lp, col, std::ceil(v), kInf, base, limit, st)};
+    });
+    for (const StrongBranchingStats& st : probe_stats) {
+      stats->lps += st.lps;
+      stats->iterations += st.iterations;
+      stats->seconds += st.seconds;
+    }
+  } else {
+    for (size_t p = 0; p < probes; ++p) {
+      if (out_of_time()) break;
+      const int32_t col = candidates[unreliable[p]].col;
+      const double v = x[col];
+      probe_bounds[p] = {ProbeBound(lp, col, -kInf, std::floor(v), base, stats),
+                         ProbeBound(lp, col, std::ceil(v), kInf, base, stats)};
+    }
+  }
   // The gain of an infeasible child: far above any real one.
   const double big = 1e6 * std::max(1.0, std::abs(bound));
   for (size_t p = 0; p < probes; ++p) {
-    if (out_of_time()) break;
     BranchCandidate& c = candidates[unreliable[p]];
-    const double v = x[c.col];
-    const double down =
-        ProbeBound(lp, c.col, -kInf, std::floor(v), base, stats);
-    const double up = ProbeBound(lp, c.col, std::ceil(v), kInf, base, stats);
+    const auto [down, up] = probe_bounds[p];
     if (std::isnan(down) || std::isnan(up)) continue;
     const double gain_down =
         std::isfinite(down) ? std::max(0.0, down - bound) : big;

@@ -34,6 +34,25 @@
 // candidate with a failed probe keeps its pseudocost score. The column with
 // the highest score wins; ties go to the lowest column.
 //
+// Probes on Clp (ProbeLp::backend of kind kClp) are each solved on a backend
+// of their own: a fresh LpBackend (MakeLpBackend, the node backend's options)
+// loaded with the node's LP as the node backend holds it (rows, cuts and
+// column bounds), the probed column's child bounds and `base`, so a probe's
+// result is a function of the node's LP, the column and the direction
+// alone, never of the probes before it. That lets `threads` probes run side
+// by side (ParallelFor over the candidates, each writing its own slot; the
+// pseudocosts and scores are then updated in candidate order), and the
+// branching, hence the whole search, is the same with any thread count.
+// The node backend itself is left as it was (its basis and bounds). With
+// `probe_iteration_limit` > 0 a Clp probe stops after that many dual
+// simplex pivots (as CBC and SCIP limit theirs); its objective then is
+// that of a dual feasible basis, a lower bound on the child's LP, and is
+// used as the child bound for the score and the pseudocost (never for
+// pruning: probes only choose the column). The Ipopt backend keeps no
+// basis to start a fresh backend from: its probes run one after the other
+// on the node backend itself, warm-started from its last point, and
+// `threads` and `probe_iteration_limit` do not apply.
+//
 // Children
 // --------
 // Branching x_j at value v makes a down child (x_j <= floor v) and an up
@@ -99,7 +118,7 @@ struct ProbeLp {
 struct StrongBranchingStats {
   int64_t lps = 0;
   int64_t iterations = 0;
-  double seconds = 0.0;
+  double seconds = 0.0;  // summed over the probes (with threads: over them)
 };
 
 // The bound of the LP with column `col` restricted to its current bounds
@@ -110,6 +129,17 @@ struct StrongBranchingStats {
 double ProbeBound(const ProbeLp& lp, int32_t col, double lo, double hi,
                   const LpWarmStart& base, StrongBranchingStats* stats);
 
+// The same probe on a backend of its own (see the top): a fresh backend of
+// lp.backend's kind and options, with `iteration_limit` (> 0) pivots at
+// most, loaded with lp.backend's LP; lp.backend is only read. A probe
+// stopped by the iteration limit gives its last objective (a Clp dual
+// bound) instead of NaN. Safe to call from several threads at once on the
+// same `lp` while nothing changes lp.backend.
+double ProbeBoundOnOwnBackend(const ProbeLp& lp, int32_t col, double lo,
+                              double hi, const LpWarmStart& base,
+                              int32_t iteration_limit,
+                              StrongBranchingStats* stats);
+
 struct ReliabilityBranchingOptions {
   // |x - round x| at or below this is integral. In (0, 0.1].
   double integrality_tolerance = 1e-6;
@@ -117,6 +147,11 @@ struct ReliabilityBranchingOptions {
   // and the observations per direction that make a column reliable. >= 0.
   int32_t strong_branching_candidates = 8;
   int32_t strong_branching_reliability = 1;
+  // Clp probes solved side by side (0 = AvailableCores()). >= 0. The
+  // result does not depend on it (see the top).
+  int32_t threads = 1;
+  // Dual simplex pivots per Clp probe, 0 = the backend's own limit. >= 0.
+  int32_t probe_iteration_limit = 0;
 };
 
 struct BranchCandidate {

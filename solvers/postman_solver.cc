@@ -251,8 +251,7 @@ class ExactCallbacks : public BranchAndCutCallbacks {
       // The run's own separators stay on one thread: the search has the
       // other core.
       PostmanSolverOptions run_options = restricted_;
-      run_options.cgl.threads = 1;
-      run_options.connectivity.threads = 1;
+      run_options.SetThreads(1);
       pending_ = std::async(std::launch::async,
                             [graph = &reduced_, keep = std::move(keep),
                              run_options = std::move(run_options)] {
@@ -357,6 +356,13 @@ const char* PostmanStatusName(PostmanStatus status) {
       return "no walk";
   }
   return "unknown";
+}
+
+void PostmanSolverOptions::SetThreads(int32_t threads) {
+  cgl.threads = threads;
+  connectivity.threads = threads;
+  restricted_search.threads = threads;
+  search.strong_branching_threads = threads;
 }
 
 bool PostmanSolverOptions::IsValid(std::string* error) const {

@@ -90,6 +90,11 @@ struct PostmanSolverOptions {
   // heuristic (solvers/restricted_search.h).
   RestrictedSearchOptions restricted_search;
 
+  // Sets the thread count of every parallel part (0 = all cores): Cgl's
+  // generators, the connectivity separator, the background restricted
+  // search and the strong-branching probes. Results do not depend on it.
+  void SetThreads(int32_t threads);
+
   bool IsValid(std::string* error) const;
 };
 

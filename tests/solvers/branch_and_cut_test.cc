@@ -563,6 +563,46 @@ TEST_P(RandomMipTest, OptimaEqualCbcOnTwentyFixedSeeds) {
 
 INSTANTIATE_TEST_SUITE_P(Backends, RandomMipTest, kBackends, BackendName);
 
+// Strong branching on two threads, and probes capped at a few pivots: the
+// same optima as CBC; with two threads the very same search as with one
+// (the probes of a node are solved on backends of their own, branching.h).
+TEST(RandomMipStrongBranching, TwoThreadsGiveTheSameSearchAsOne) {
+  for (const RandomMip& m : RandomMips()) {
+    SCOPED_TRACE(m.name);
+    BranchAndCutOptions one;
+    one.strong_branching_threads = 1;
+    BranchAndCutOptions two = one;
+    two.strong_branching_threads = 2;
+    const BranchAndCutResult a = Solve(LpBackendKind::kClp, m.problem, one);
+    const BranchAndCutResult b = Solve(LpBackendKind::kClp, m.problem, two);
+    ASSERT_TRUE(a.optimal()) << a.FullReport();
+    EXPECT_EQ(a.objective, b.objective);
+    EXPECT_EQ(a.bound, b.bound);
+    EXPECT_EQ(a.solution, b.solution);
+    EXPECT_EQ(a.nodes, b.nodes);
+    EXPECT_EQ(a.lp_solves, b.lp_solves);
+    EXPECT_EQ(a.strong_branching_lps, b.strong_branching_lps);
+    EXPECT_EQ(a.lp_iterations, b.lp_iterations);
+  }
+}
+
+TEST(RandomMipStrongBranching, CappedProbesKeepTheOptimaOfCbc) {
+  for (const RandomMip& m : RandomMips()) {
+    SCOPED_TRACE(m.name);
+    const CbcReferenceResult cbc =
+        SolveMilpWithCbc(m.problem.lp, m.problem.integer);
+    ASSERT_EQ(cbc.status, CbcReferenceStatus::kOptimal) << cbc.message;
+    BranchAndCutOptions options;
+    options.strong_branching_iteration_limit = 1;
+    options.strong_branching_threads = 2;
+    const BranchAndCutResult r = Solve(LpBackendKind::kClp, m.problem, options);
+    ExpectConsistent(m.problem, r);
+    ASSERT_TRUE(r.optimal()) << r.FullReport();
+    EXPECT_TRUE(Near(r.objective, cbc.objective))
+        << r.objective << " vs CBC " << cbc.objective;
+  }
+}
+
 // --- Limits ------------------------------------------------------------------
 
 class BranchAndCutLimitsTest : public ::testing::TestWithParam<LpBackendKind> {
@@ -982,6 +1022,10 @@ TEST(BranchAndCutOptions, EachInvalidFieldIsRejectedByName) {
        [](auto& o) { o.strong_branching_candidates = -1; }},
       {"strong_branching_reliability",
        [](auto& o) { o.strong_branching_reliability = -1; }},
+      {"strong_branching_threads",
+       [](auto& o) { o.strong_branching_threads = -1; }},
+      {"strong_branching_iteration_limit",
+       [](auto& o) { o.strong_branching_iteration_limit = -1; }},
       {"heuristic_frequency", [](auto& o) { o.heuristic_frequency = 0; }},
       {"known_lower_bound", [=](auto& o) { o.known_lower_bound = nan; }},
       {"known_lower_bound", [=](auto& o) { o.known_lower_bound = inf; }},

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -15,6 +16,7 @@
 #include "solvers/lp_backend.h"
 #include "solvers/lp_model.h"
 #include "solvers/node_queue.h"
+#include "tests/solvers/lp_catalogue.h"
 
 namespace coverwalk {
 namespace {
@@ -250,6 +252,107 @@ TEST_F(StrongBranchingTest, OutOfTimeStopsTheProbes) {
       root_.x, -18.0, base_, lp_, [] { return true; }, &stats_);
   EXPECT_EQ(stats_.lps, 0);
   EXPECT_EQ(col, 1);  // by pseudocost score
+}
+
+TEST_F(StrongBranchingTest, ProbesOnTheirOwnBackendGiveTheHandComputedBounds) {
+  EXPECT_NEAR(ProbeBoundOnOwnBackend(lp_, 1, -kInf, 0.0, base_, 0, &stats_),
+              -17.0, kTol);
+  EXPECT_NEAR(ProbeBoundOnOwnBackend(lp_, 1, 1.0, kInf, base_, 0, &stats_),
+              -17.5, kTol);
+  EXPECT_NEAR(ProbeBoundOnOwnBackend(lp_, 3, -kInf, 0.0, base_, 0, &stats_),
+              -16.0, kTol);
+  EXPECT_NEAR(ProbeBoundOnOwnBackend(lp_, 3, 1.0, kInf, base_, 0, &stats_),
+              -15.0, kTol);
+  EXPECT_EQ(stats_.lps, 4);
+  EXPECT_EQ(ProbeBoundOnOwnBackend(lp_, 0, 2.0, kInf, base_, 0, &stats_), kInf);
+  EXPECT_EQ(stats_.lps, 4);  // an empty child needs no solve
+}
+
+TEST_F(StrongBranchingTest, ProbesOnTheirOwnBackendLeaveTheNodeBackendAlone) {
+  const int64_t solves = backend_->stats().solves;
+  ProbeBoundOnOwnBackend(lp_, 1, 1.0, kInf, base_, 0, &stats_);
+  EXPECT_EQ(backend_->stats().solves, solves);
+  EXPECT_EQ(backend_->model().col_lo(1), 0.0);
+  EXPECT_EQ(backend_->model().col_hi(1), 1.0);
+  // Its basis is the root's still: solving again takes no pivot.
+  const LpResult again = backend_->Solve();
+  EXPECT_NEAR(again.objective, -18.0, kTol);
+  EXPECT_EQ(again.iterations, 0);
+}
+
+TEST_F(StrongBranchingTest, TwoThreadsPickTheSameColumnAndPseudocosts) {
+  for (int32_t threads : {1, 2, 0}) {
+    SCOPED_TRACE(threads);
+    ReliabilityBranchingOptions options;
+    options.threads = threads;
+    ReliabilityBranching branching(integer_, priority_, options);
+    StrongBranchingStats stats;
+    EXPECT_EQ(branching.SelectColumn(
+                  root_.x, -18.0, base_, lp_, [] { return false; }, &stats),
+              3);
+    EXPECT_EQ(stats.lps, 4);
+    const Pseudocosts& pc = branching.pseudocosts();
+    EXPECT_NEAR(pc.Estimate(1, false), 1.0 / 0.5, kTol);
+    EXPECT_NEAR(pc.Estimate(1, true), 0.5 / 0.5, kTol);
+    EXPECT_NEAR(pc.Estimate(3, false), 2.0 / 0.25, kTol);
+    EXPECT_NEAR(pc.Estimate(3, true), 3.0 / 0.75, kTol);
+  }
+}
+
+// A covering LP whose children need several dual simplex pivots: `cols`
+// columns in [0, 1] with costs in [1, 10], `rows` rows "at least 1" over
+// random triples of columns.
+LpModel RandomCoverLp(uint64_t seed, int32_t rows, int32_t cols) {
+  testing::LpRng rng(seed);
+  LpModel m;
+  for (int32_t j = 0; j < cols; ++j) m.AddColumn(1 + rng.Index(10), 0, 1);
+  for (int32_t i = 0; i < rows; ++i) {
+    std::vector<LpTerm> terms;
+    while (terms.size() < 3) {
+      const int32_t j = rng.Index(cols);
+      bool seen = false;
+      for (const LpTerm& t : terms) seen = seen || t.index == j;
+      if (!seen) terms.push_back({j, 1.0});
+    }
+    m.AddRow(1, kLpInfinity, terms);
+  }
+  return m;
+}
+
+TEST(StrongBranchingIterationLimit, ACappedProbeBoundsTheChildFromBelow) {
+  // Over 5 seeds and every fractional column, both directions: a probe
+  // stopped after one pivot gives a value between the parent bound and the
+  // child's LP optimum (dual simplex stays dual feasible, so its objective
+  // only rises towards the optimum).
+  int64_t capped_below_optimum = 0;
+  for (uint64_t seed : {1, 2, 3, 4, 5}) {
+    SCOPED_TRACE(seed);
+    std::unique_ptr<LpBackend> backend = MakeLpBackend(LpBackendKind::kClp);
+    backend->Load(RandomCoverLp(seed, 40, 30));
+    const LpResult root = backend->Solve();
+    ASSERT_TRUE(root.optimal());
+    const LpWarmStart base = backend->SaveWarmStart();
+    ProbeLp lp{backend.get(), [](const LpResult& r) { return r.objective; }};
+    StrongBranchingStats stats;
+    for (int32_t j = 0; j < 30; ++j) {
+      const double v = root.x[j];
+      if (v - std::floor(v) < 1e-6 || std::ceil(v) - v < 1e-6) continue;
+      for (const auto& [lo, hi] :
+           {std::pair{-kInf, std::floor(v)}, std::pair{std::ceil(v), kInf}}) {
+        const double full =
+            ProbeBoundOnOwnBackend(lp, j, lo, hi, base, 0, &stats);
+        const double capped =
+            ProbeBoundOnOwnBackend(lp, j, lo, hi, base, 1, &stats);
+        ASSERT_FALSE(std::isnan(full));
+        ASSERT_FALSE(std::isnan(capped));
+        EXPECT_GE(capped, root.objective - 1e-7) << "column " << j;
+        EXPECT_LE(capped, full + 1e-7) << "column " << j;
+        capped_below_optimum += capped < full - 1e-7;
+      }
+    }
+  }
+  // The cap did stop some probes short of their optimum.
+  EXPECT_GT(capped_below_optimum, 0);
 }
 
 TEST_F(StrongBranchingTest, IntegralPointHasNoBranchColumn) {
