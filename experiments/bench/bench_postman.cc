@@ -29,6 +29,7 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.h"
 #include "experiments/solve_command.h"
 #include "solvers/cbc_reference.h"
 #include "solvers/postman_solver.h"
@@ -98,6 +99,9 @@ int main(int argc, char** argv) {
       cbc_exact = true;
     } else if (arg == "--skip-exact") {
       exact_ours = false;
+    } else if (!arg.empty() && arg[0] == '-') {
+      inputs.clear();  // --help or an unknown option: the usage line
+      break;
     } else {
       inputs.push_back(arg);
     }
@@ -112,8 +116,13 @@ int main(int argc, char** argv) {
   cbc_options.time_limit_seconds = time_limit;
   Header();
   for (const std::string& input : inputs) {
-    const coverwalk::CoverageGraph graph =
-        coverwalk::LoadGraphOrInstance(input);
+    coverwalk::CoverageGraph graph;
+    try {
+      graph = coverwalk::LoadGraphOrInstance(input);
+    } catch (const coverwalk::InputError& e) {
+      std::fprintf(stderr, "error: %s\n", e.what());
+      return 2;
+    }
     std::string name = input.substr(input.find_last_of('/') + 1);
     name = name.substr(0, name.find('.'));
     std::vector<LpBackendKind> backends = {LpBackendKind::kClp};
