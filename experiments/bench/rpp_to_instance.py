@@ -141,15 +141,17 @@ def read_directed(path):
     return n, depot, target, arcs
 
 
-def write_instance(out, n, depot, targets, arcs, source):
+def write_instance(out, n, depot, targets, arcs, comment):
+    """Writes a coverwalk-instance file (solvers/coverage_instance.h): arcs
+    are (tail, head, cost, [target ids]); `comment` goes on line 2. Also
+    used by iris_to_instance.py."""
     with open(out, "w") as f:
         f.write("coverwalk-instance 1\n")
-        f.write(f"# converted from {os.path.basename(source)} "
-                "by rpp_to_instance.py\n")
+        f.write(f"# {comment}\n")
         f.write(f"nodes {n}\ndepot {depot}\ntargets {targets}\n")
         f.write(f"arcs {len(arcs)}\n")
         for tail, head, cost, seen in arcs:
-            f.write(f"{tail} {head} {cost} {len(seen)}"
+            f.write(f"{tail} {head} {cost!r} {len(seen)}"
                     f"{''.join(' ' + str(t) for t in seen)}\n")
 
 
@@ -179,7 +181,9 @@ def main(argv):
         for source, out in pairs:
             kind = detect(source) if args.format == "auto" else args.format
             reader = read_directed if kind == "directed" else read_undirected
-            write_instance(out, *reader(source), source)
+            write_instance(out, *reader(source),
+                           f"converted from {os.path.basename(source)} by "
+                           "rpp_to_instance.py")
     except FormatError as e:
         print(f"rpp_to_instance: {e}", file=sys.stderr)
         return 2
