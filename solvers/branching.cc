@@ -57,6 +57,27 @@ void RecordNodeGain(const BranchAndBoundNode& node, double lp_bound,
       std::max(0.0, lp_bound - node.bound) / node.branched_fraction);
 }
 
+namespace {
+
+// A probe's result as its child bound (ProbeBound, ProbeBoundOnOwnBackend),
+// counted in `stats`. `capped`: the solve had the probe's own iteration
+// limit, so a stop there gives the last (dual) objective, not NaN.
+double ReadProbe(const ProbeLp& lp, const LpResult& result, bool capped,
+                 StrongBranchingStats* stats) {
+  ++stats->lps;
+  stats->iterations += result.iterations;
+  stats->seconds += result.seconds;
+  if (result.status == LpStatus::kInfeasible) return kInf;
+  if (capped && result.status == LpStatus::kIterationLimit &&
+      std::isfinite(result.objective)) {
+    return result.objective;
+  }
+  if (!result.optimal()) return std::numeric_limits<double>::quiet_NaN();
+  return lp.bound(result);
+}
+
+}  // namespace
+
 double ProbeBound(const ProbeLp& lp, int32_t col, double lo, double hi,
                   const LpWarmStart& base, StrongBranchingStats* stats) {
   LpBackend* backend = lp.backend;
@@ -68,14 +89,9 @@ double ProbeBound(const ProbeLp& lp, int32_t col, double lo, double hi,
   backend->SetColumnBounds(col, new_lo, new_hi);
   const LpResult result = backend->Solve();
   backend->SetColumnBounds(col, old_lo, old_hi);
-  ++stats->lps;
-  stats->iterations += result.iterations;
-  stats->seconds += result.seconds;
-  if (result.status == LpStatus::kInfeasible) return kInf;
-  if (!result.optimal()) return std::numeric_limits<double>::quiet_NaN();
   // Read with the column's bounds restored, as the search reads its own
   // LPs (for Ipopt's dual bound this is the looser, still valid, reading).
-  return lp.bound(result);
+  return ReadProbe(lp, result, /*capped=*/false, stats);
 }
 
 double ProbeBoundOnOwnBackend(const ProbeLp& lp, int32_t col, double lo,
@@ -95,17 +111,7 @@ double ProbeBoundOnOwnBackend(const ProbeLp& lp, int32_t col, double lo,
   probe->Load(node.model());
   probe->SetColumnBounds(col, new_lo, new_hi);
   if (!base.empty()) probe->RestoreWarmStart(base);
-  const LpResult result = probe->Solve();
-  ++stats->lps;
-  stats->iterations += result.iterations;
-  stats->seconds += result.seconds;
-  if (result.status == LpStatus::kInfeasible) return kInf;
-  if (result.status == LpStatus::kIterationLimit && iteration_limit > 0 &&
-      std::isfinite(result.objective)) {
-    return result.objective;
-  }
-  if (!result.optimal()) return std::numeric_limits<double>::quiet_NaN();
-  return lp.bound(result);
+  return ReadProbe(lp, probe->Solve(), /*capped=*/iteration_limit > 0, stats);
 }
 
 ReliabilityBranching::ReliabilityBranching(
