@@ -146,6 +146,7 @@ void ReadSolver(ConfigMap& root, PostmanSolverOptions* solver) {
   map->Read("usage_cuts", &solver->connectivity.usage_cuts);
   map->Read("group_cutset_cuts", &solver->connectivity.group_cutset_cuts);
   map->Read("row_flow_cuts", &solver->connectivity.row_flow_cuts);
+  map->Read("back_cuts", &solver->connectivity.back_cuts);
   map->Read("parity_cuts", &solver->parity_cuts);
   map->Read("cgl_cuts", &solver->cgl_cuts);
   map->Read("ip1_cuts", &solver->ip1_cuts);
@@ -742,6 +743,7 @@ std::string ExperimentConfigYaml(const ExperimentConfig& config,
   y.Key(2, "usage_cuts", Bool(s.connectivity.usage_cuts));
   y.Key(2, "group_cutset_cuts", Bool(s.connectivity.group_cutset_cuts));
   y.Key(2, "row_flow_cuts", Bool(s.connectivity.row_flow_cuts));
+  y.Key(2, "back_cuts", Bool(s.connectivity.back_cuts));
   y.Key(2, "parity_cuts", Bool(s.parity_cuts));
   y.Key(2, "cgl_cuts", Bool(s.cgl_cuts));
   y.Key(2, "ip1_cuts", Bool(s.ip1_cuts));

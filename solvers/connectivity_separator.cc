@@ -102,6 +102,31 @@ void ResidualSourceSide(const FlowGraph& g, int32_t source,
   std::sort(nodes->begin(), nodes->end());
 }
 
+// Marks in `reaches` (size num_vertices of g) the vertices that reach `sink`
+// in the residual graph of a maximum flow: the complement is the source side
+// of the maximal minimum cut.
+void ResidualSinkSide(const FlowGraph& g, int32_t sink,
+                      std::vector<uint8_t>* reaches) {
+  const auto residual = boost::get(boost::edge_residual_capacity, g);
+  const auto reverse = boost::get(boost::edge_reverse, g);
+  reaches->assign(boost::num_vertices(g), 0);
+  std::vector<int32_t> stack(1, sink);
+  (*reaches)[static_cast<size_t>(sink)] = 1;
+  while (!stack.empty()) {
+    const int32_t v = stack.back();
+    stack.pop_back();
+    // u reaches v when the residual arc u -> v (the reverse of v -> u) has
+    // capacity left.
+    for (auto [e, end] = boost::out_edges(v, g); e != end; ++e) {
+      if (residual[reverse[*e]] <= 1e-9) continue;
+      const int32_t u = static_cast<int32_t>(boost::target(*e, g));
+      if ((*reaches)[static_cast<size_t>(u)]) continue;
+      (*reaches)[static_cast<size_t>(u)] = 1;
+      stack.push_back(u);
+    }
+  }
+}
+
 }  // namespace
 
 bool ConnectivitySeparatorOptions::IsValid(std::string* error) const {
@@ -442,13 +467,17 @@ void ConnectivitySeparator::SeparateFractional(std::span<const double> x,
       home = depot_component;
       support_component = component;
     }
-    for (int32_t c = 0; c < count; ++c) {
+    // Candidates: every component without the depot, then (back cut) all
+    // nodes outside the depot's component, untouched ones included.
+    for (int32_t c = 0; c <= count; ++c) {
       if (c == depot_component) continue;
+      if (c == count && (!options_.back_cuts || depot_component < 0)) break;
       std::vector<int32_t> members;
       for (int32_t i = 0; i < n; ++i) {
-        if (component[static_cast<size_t>(i)] == c) members.push_back(i);
+        const int32_t ci = component[static_cast<size_t>(i)];
+        if (c < count ? ci == c : ci != depot_component) members.push_back(i);
       }
-      if (tried.count(members) > 0) continue;
+      if (members.empty() || tried.count(members) > 0) continue;
       std::fill(in_set.begin(), in_set.end(), 0);
       for (const int32_t i : members) in_set[static_cast<size_t>(i)] = 1;
       tried.insert(std::move(members));
@@ -518,6 +547,7 @@ void ConnectivitySeparator::NodeFlowCuts(
   std::vector<uint8_t> in_set(static_cast<size_t>(n), 0);
   std::vector<int32_t> side;
   int32_t runs = 0;
+  std::vector<uint8_t> reaches;
   const int32_t sink = vertex[static_cast<size_t>(graph_.depot)];
   for (const int32_t i : order) {
     if (done[static_cast<size_t>(i)]) continue;
@@ -539,6 +569,20 @@ void ConnectivitySeparator::NodeFlowCuts(
     for (const int32_t k : side) {
       in_set[static_cast<size_t>(k)] = 0;
       if (added > 0) done[static_cast<size_t>(k)] = 1;
+    }
+    if (options_.back_cuts) {
+      // The back cut: every node that cannot reach the depot in the residual
+      // graph (nodes outside the depot's component included).
+      ResidualSinkSide(g, sink, &reaches);
+      size_t size = 0;
+      for (int32_t k = 0; k < n; ++k) {
+        const int32_t v = vertex[static_cast<size_t>(k)];
+        in_set[static_cast<size_t>(k)] =
+            v < 0 || !reaches[static_cast<size_t>(v)] ? 1 : 0;
+        size += in_set[static_cast<size_t>(k)];
+      }
+      if (size > side.size()) CutsForSet(x, in_set, cuts);
+      std::fill(in_set.begin(), in_set.end(), 0);
     }
     if (cuts->size() - first >=
         static_cast<size_t>(options_.max_cuts_per_round)) {

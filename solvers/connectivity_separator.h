@@ -25,13 +25,15 @@
 //
 // Fractional points (SeparateFractional): first the components of the
 // support {x_a > support_tolerance} and of {x_a > 0.3} and {x_a > 0.7}
-// (candidate sets S without q0); then small sets grown greedily from every
+// (candidate sets S without q0), each with its back cut (below); then small
+// sets grown greedily from every
 // support node (greedy_set_size); then for the support nodes i != q0 in order
 // of decreasing w_i = max_{tail(a) = i} y_a, a max-flow from i to q0
 // (Boost.Graph push-relabel, capacities x_a); when it is below w_i by more than
 // the violation tolerance, S = the nodes reachable from i in the residual graph
 // gives the most violated usage cut over the arcs with tail in S and the most
-// violated group-cutset cuts. Nodes already inside a set found in this round
+// violated group-cutset cuts, and the nodes that cannot reach q0 in it give
+// the back cut. Nodes already inside a set found in this round
 // are skipped; at most max_cuts_per_round cuts per call. Last, when switched
 // on, the row flows (row_flow_cuts): for every coverage row R with support in
 // the depot's component, one max-flow from a super-source joined to the
@@ -46,6 +48,16 @@
 // misses sets whose row is covered from several places.) The rows' flows run on
 // `threads` threads; the sets are used in row order, so the cuts do not depend
 // on the thread count.
+//
+// Back cuts (Koch and Martin, "Solving Steiner tree problems in graphs to
+// optimality", Networks 1998, where they speed up Steiner cut separation): of
+// the sets with the same x(delta+(S)), the one nearest q0 (V minus q0's side:
+// the nodes outside q0's component, or those that cannot reach q0 in the
+// residual graph) as well as the one nearest the source. The LP cannot meet
+// such a cut by reaching for a node it does not use yet. Without them the ship
+// stern's root LP kept the depot on a loop of its own for all 100 cut rounds
+// while the covering part, cut around its own nodes, reached for one more node
+// each round (root bound 736.7; with them 783-786, the optimum is 801.1).
 #pragma once
 
 #include <cstdint>
@@ -74,6 +86,9 @@ struct ConnectivitySeparatorOptions {
   // most strongly connected to it (x in both directions), up to this many
   // nodes, trying the cuts of every S on the way. 0 = off. >= 0.
   int32_t greedy_set_size = 8;
+  // Back cuts (see above): with each set S found, V minus the depot's side
+  // of the same cut.
+  bool back_cuts = true;
   // Max-flow runs per fractional round (0 = components only). >= 0.
   int32_t max_flow_runs_per_round = 1000000;
   // Row flows: for every coverage row R with support in the depot's

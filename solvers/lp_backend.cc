@@ -251,6 +251,14 @@ LpResult LpBackend::Solve() {
   CW_CHECK(result.x.size() == n && result.reduced_costs.size() == n &&
                result.row_activity.size() == m && result.row_duals.size() == m,
            "LpBackend::DoSolve returned vectors of the wrong size");
+  // The libraries return points up to their (scaled) feasibility tolerance
+  // outside the column bounds (Clp: -1.5e-6 on a column >= 0, on the ship
+  // stern): callers get x within them.
+  for (size_t j = 0; j < n; ++j) {
+    const int32_t col = static_cast<int32_t>(j);
+    result.x[j] =
+        std::clamp(result.x[j], model_.col_lo(col), model_.col_hi(col));
+  }
   ++stats_.solves;
   if (result.optimal()) ++stats_.optimal_solves;
   stats_.iterations += result.iterations;

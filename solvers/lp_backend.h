@@ -216,7 +216,8 @@ class LpBackend {
   // Batch form: cols, lo and hi have equal sizes and cols are distinct.
   void SetColumnBounds(std::span<const int32_t> cols,
                        std::span<const double> lo, std::span<const double> hi);
-  // Solves the loaded LP. Throws InputError if nothing is loaded.
+  // Solves the loaded LP. Throws InputError if nothing is loaded. The
+  // returned x lies within the column bounds (the library's point, clipped).
   LpResult Solve();
 
   // The current restart point (empty before the first Solve() or for a

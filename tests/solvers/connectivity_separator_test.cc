@@ -511,6 +511,87 @@ TEST(ConnectivitySeparatorFractional,
   }
 }
 
+// --- Back cuts
+// ----------------------------------------------------------------
+
+// TwoIslands plus a spare node 4 beside {2, 3} that also reaches home:
+//   6: 3->4   7: 4->3   8: 4->1   9: 1->4
+// No arc at node 4 sees anything.
+CoverageGraph IslandWithASpareNode() {
+  CoverageGraph g = TwoIslands();
+  g.AddNode(Configuration{});
+  g.nodes[4].position = Vec3(6, 1, 0);
+  Arc(g, 3, 4);
+  Arc(g, 4, 3);
+  Arc(g, 4, 1);
+  Arc(g, 1, 4);
+  return g;
+}
+
+// The largest violation among `cuts` at `point`.
+double MostViolated(const std::vector<LpRow>& cuts,
+                    std::span<const double> point) {
+  double best = 0;
+  for (const LpRow& cut : cuts) best = std::max(best, Violation(cut, point));
+  return best;
+}
+
+TEST(ConnectivitySeparatorBackCuts,
+     ComponentBackCutStillHoldsWhenTheFarIslandReachesForASpareNode) {
+  // The depot's loop 0 1 0 and the covering loop 2 3 2, apart: the cuts
+  // around the component {2, 3} are met by the same loops plus the detour
+  // 3 4 3 (the LP's cheapest repair), the back cut around everything outside
+  // {0, 1} is not.
+  auto b = Build(IslandWithASpareNode());
+  const std::vector<double> apart = WalkSolution(*b, kTwoIslandsCycles);
+  const std::vector<double> detour = WalkSolution(*b, {0, 1, 4, 5, 6, 7});
+  ASSERT_EQ(ModelViolation(b->mip, detour), "");
+  const std::vector<double> optimum = CbcOptimum(*b);
+  for (const bool back : {false, true}) {
+    SCOPED_TRACE(back ? "back cuts" : "no back cuts");
+    ConnectivitySeparatorOptions options;
+    options.back_cuts = back;
+    options.greedy_set_size = 0;
+    options.max_flow_runs_per_round = 0;
+    ConnectivitySeparator separator(b->reduced, b->mip, options);
+    std::vector<LpRow> cuts;
+    separator.SeparateFractional(apart, &cuts);
+    ExpectCutsSeparateAndAreValid(cuts, apart, {optimum});
+    EXPECT_NEAR(MostViolated(cuts, apart), 1.0, 1e-9);
+    EXPECT_NEAR(MostViolated(cuts, detour), back ? 1.0 : 0.0, 1e-9);
+  }
+}
+
+TEST(ConnectivitySeparatorBackCuts,
+     MaxFlowBackCutStillHoldsWhenTheFarIslandReachesForASpareNode) {
+  // One support component: the bridge 1 <-> 2 at 0.5 and the loops 0 1 0 and
+  // 2 3 2 at 1. The minimum cut from 2 to the depot has {2, 3} on the source
+  // side; its back cut is {2, 3, 4} (node 4 is not in the support). With the
+  // detour 3 4 3 added, the cut of {2, 3} holds and the back cut is still
+  // violated by 1/2.
+  auto b = Build(IslandWithASpareNode());
+  std::vector<double> bridged = WalkSolution(*b, kTwoIslandsCycles);
+  bridged[static_cast<size_t>(XCol(*b, 2))] = 0.5;
+  bridged[static_cast<size_t>(XCol(*b, 3))] = 0.5;
+  std::vector<double> detour = bridged;
+  detour[static_cast<size_t>(XCol(*b, 6))] = 1.0;
+  detour[static_cast<size_t>(XCol(*b, 7))] = 1.0;
+  const std::vector<double> optimum = CbcOptimum(*b);
+  for (const bool back : {false, true}) {
+    SCOPED_TRACE(back ? "back cuts" : "no back cuts");
+    ConnectivitySeparatorOptions options;
+    options.back_cuts = back;
+    options.greedy_set_size = 0;
+    ConnectivitySeparator separator(b->reduced, b->mip, options);
+    std::vector<LpRow> cuts;
+    separator.SeparateFractional(bridged, &cuts);
+    EXPECT_GT(separator.connectivity_stats().max_flow_runs, 0);
+    ExpectCutsSeparateAndAreValid(cuts, bridged, {optimum});
+    EXPECT_NEAR(MostViolated(cuts, bridged), 0.5, 1e-9);
+    EXPECT_NEAR(MostViolated(cuts, detour), back ? 0.5 : 0.0, 1e-9);
+  }
+}
+
 TEST(ConnectivitySeparatorFractional, MaxCutsPerRoundIsRespected) {
   auto b = Build(TwoIslands());
   ConnectivitySeparatorOptions options;

@@ -254,6 +254,24 @@ TEST_P(LpBackendTest, SolvesEveryCatalogueLpToItsKnownOptimum) {
   }
 }
 
+// Exactly, not within a tolerance: LpBackend::Solve clips the library's
+// point (Clp returned -1.5e-6 on a column >= 0 in a ship stern search, which
+// the rounding heuristic rejects as out of range).
+TEST_P(LpBackendTest, OptimalPointsLieWithinTheColumnBoundsExactly) {
+  int checked = 0;
+  for (const LpExample& e : LpCatalogue()) {
+    SCOPED_TRACE(e.name);
+    const LpResult r = SolveFresh(kind(), e.model);
+    if (!r.optimal()) continue;
+    ++checked;
+    for (int32_t j = 0; j < e.model.num_cols(); ++j) {
+      EXPECT_GE(r.x[static_cast<size_t>(j)], e.model.col_lo(j)) << "x" << j;
+      EXPECT_LE(r.x[static_cast<size_t>(j)], e.model.col_hi(j)) << "x" << j;
+    }
+  }
+  EXPECT_GT(checked, 5);
+}
+
 TEST_P(LpBackendTest, OptimalPointsSatisfyKktWithTheDocumentedDualSigns) {
   for (const LpExample& e : LpCatalogue()) {
     if (e.status != LpStatus::kOptimal) continue;

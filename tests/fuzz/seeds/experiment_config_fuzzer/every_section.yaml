@@ -85,6 +85,7 @@ solver:
   usage_cuts: false
   group_cutset_cuts: false
   row_flow_cuts: true
+  back_cuts: true
   parity_cuts: false
   cgl_cuts: false
   ip1_cuts: true
