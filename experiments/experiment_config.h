@@ -124,9 +124,9 @@
 //     parity_cuts: true          # odd-cut inequalities (parity_separator.h)
 //     cgl_cuts: true             # Cgl Gomory/MIR/zero-half/... at the root
 //     ip1_cuts: false            # the two above in IP (1) too
-//     ip1_stage_fraction: 0.02   # --mode exact: share of time_limit for
+//     ip1_stage_fraction: 0.1    # --mode exact: share of time_limit for
 //                                #   its IP (1) stage, in (0, 1]
-//     ip1_stage_node_limit: 500  # ... and its nodes, >= 1
+//     ip1_stage_node_limit: 100  # ... and its nodes, >= 1
 //     log: false                 # branch-and-cut progress lines on stderr
 #pragma once
 

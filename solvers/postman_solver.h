@@ -59,16 +59,17 @@ struct PostmanSolverOptions {
   // (whose walk is the first incumbent and whose bound the first lower
   // bound) may use at most this fraction of search.time_limit_seconds; the
   // exact search gets what is left. In (0, 1].
-  // 0.02: with the back cuts the exact root bound passes IP (1)'s optimum
-  // (ship stern: 758-875 against 706-714), so the stage's worth is its first
-  // walk; 0.1 left the ship stern's exact search 4.8 s fewer of 60 with
-  // larger gaps on every seed (BENCHMARKS.md "Back cuts").
-  double ip1_stage_fraction = 0.02;
-  // ... and at most this many branch-and-bound nodes (>= 1): enough to
-  // solve IP (1) of the Table I roadmaps (<= 240 nodes), while on rural
-  // postman instances, whose IP (1) takes 10^4+ nodes without cuts, the
-  // stage would only eat the exact search's time.
-  int64_t ip1_stage_node_limit = 500;
+  double ip1_stage_fraction = 0.1;
+  // ... and at most this many branch-and-bound nodes (>= 1). With the back
+  // cuts the exact root bound passes IP (1)'s optimum (ship stern: 758-875
+  // against 706-714), so the stage's worth is its walk, which 100 nodes find
+  // (the ship stern's IP (1) has its walk within 2% by node 49 and is proven
+  // at about 230; Bridge-1000 with solver.ip1_cuts is proven in 24). 500
+  // nodes left the ship stern's exact search 3-5 s fewer of 60 and larger
+  // gaps; a 2% time share instead lost Bridge-1000's walk (BENCHMARKS.md
+  // "Back cuts"). On rural postman instances, whose IP (1) takes 10^4+ nodes
+  // without cuts, a longer stage would only eat the exact search's time.
+  int64_t ip1_stage_node_limit = 100;
   // Parity (odd-cut) inequalities (parity_separator.h) in the exact model.
   bool parity_cuts = true;
   ParitySeparatorOptions parity;
