@@ -540,8 +540,8 @@ TEST(ConnectivitySeparatorBackCuts,
      ComponentBackCutStillHoldsWhenTheFarIslandReachesForASpareNode) {
   // The depot's loop 0 1 0 and the covering loop 2 3 2, apart: the cuts
   // around the component {2, 3} are met by the same loops plus the detour
-  // 3 4 3 (the LP's cheapest repair), the back cut around everything outside
-  // {0, 1} is not.
+  // 3 4 3 (a repair the next LP can make), the back cut around everything
+  // outside {0, 1} is not.
   auto b = Build(IslandWithASpareNode());
   const std::vector<double> apart = WalkSolution(*b, kTwoIslandsCycles);
   const std::vector<double> detour = WalkSolution(*b, {0, 1, 4, 5, 6, 7});
