@@ -57,7 +57,8 @@
 // such a cut by reaching for a node it does not use yet. Without them the ship
 // stern's root LP kept the depot on a loop of its own for all 100 cut rounds
 // while the covering part, cut around its own nodes, reached for one more node
-// each round (root bound 736.7; with them 783-786, the optimum is 801.1).
+// each round (seed 1: root bound 734-737; with them 779-783, the optimum is
+// 801.1; BENCHMARKS.md "Back cuts").
 #pragma once
 
 #include <cstdint>
